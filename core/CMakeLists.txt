@@ -1,0 +1,12 @@
+# spoonbot::core is the sum of small libraries, one per concern; the planning and
+# kinematics ones have no Qt. Each subdirectory adds itself to spoonbot_core.
+add_library(spoonbot_core INTERFACE)
+add_library(spoonbot::core ALIAS spoonbot_core)
+
+add_subdirectory(common)
+add_subdirectory(robot)
+add_subdirectory(kinematics)
+add_subdirectory(trajectory)
+add_subdirectory(cycle)
+add_subdirectory(protocol)
+add_subdirectory(link)

@@ -1,0 +1,38 @@
+#pragma once
+// What the portable firmware logic needs from the board. Implemented twice: by the AVR
+// layer (firmware/avr/) and by the simulated robot on the host (core/link/), so both run
+// the very same controller code.
+
+#include <stdint.h>
+
+namespace fw {
+
+class Platform
+{
+public:
+    //! Monotonic time since power-up [ms].
+    virtual uint32_t millisNow() = 0;
+
+    //! Queue bytes for the host; never blocks. Returns false if they did not fit.
+    virtual bool send(const uint8_t *data, uint16_t length) = 0;
+
+    //! Free space in the transmit buffer [bytes].
+    virtual uint16_t sendSpace() = 0;
+
+    //! Pulse width of servo `joint` from the next 20 ms frame on [0.5 us ticks];
+    //! 0 = no pulse (servo unpowered, as at power-up).
+    virtual void setServoPulse(uint8_t joint, uint16_t halfMicros) = 0;
+
+    //! Latest accelerometer sample [mg] in the sensor frame; false when the IMU is
+    //! missing or did not answer in time.
+    virtual bool imuAccel(int16_t accelMg[3]) = 0;
+
+    //! Persistent storage for settings (EEPROM on the board) [bytes].
+    virtual void readSettings(uint16_t address, uint8_t *data, uint16_t length) = 0;
+    virtual void writeSettings(uint16_t address, const uint8_t *data, uint16_t length) = 0;
+
+protected:
+    ~Platform() = default;
+};
+
+} // namespace fw

@@ -1,0 +1,7 @@
+add_subdirectory(common)
+add_subdirectory(robot)
+add_subdirectory(kinematics)
+add_subdirectory(trajectory)
+add_subdirectory(cycle)
+add_subdirectory(protocol)
+add_subdirectory(link)
