@@ -19,6 +19,10 @@ public:
     //! Free space in the transmit buffer [bytes].
     virtual uint16_t sendSpace() = 0;
 
+    //! Capacity of the receive buffer [bytes]: advertised in HELLO as the host's
+    //! flow-control window (bytes of unanswered frames in flight).
+    virtual uint16_t receiveCapacity() = 0;
+
     //! Pulse width of servo `joint` from the next 20 ms frame on [0.5 us ticks];
     //! 0 = no pulse (servo unpowered, as at power-up).
     virtual void setServoPulse(uint8_t joint, uint16_t halfMicros) = 0;
