@@ -1,1 +1,18 @@
-# Filled by the protocol work.
+# The wire protocol codec. The same portable sources (no STL, no heap) are compiled into the
+# Arduino firmware by the AVR build; codename.cpp is for host logs only.
+add_library(spoonbot_protocol STATIC
+    PROTOCOL.md
+    protocol.h codename.cpp
+    bytes.h
+    crc16.h crc16.cpp
+    cobs.h cobs.cpp
+    messages.h messages.cpp
+    frameencoder.h frameencoder.cpp
+    framedecoder.h framedecoder.cpp
+    sequence.h sequence.cpp
+)
+target_include_directories(spoonbot_protocol PUBLIC ${PROJECT_SOURCE_DIR}/core)
+set_target_properties(spoonbot_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON AUTOMOC OFF)
+spoonbot_set_warnings(spoonbot_protocol)
+add_library(spoonbot::protocol ALIAS spoonbot_protocol)
+target_link_libraries(spoonbot_core INTERFACE spoonbot_protocol)
