@@ -1,1 +1,2 @@
-# Filled by the trajectory work.
+spoonbot_add_qtest(NAME tst_profilespec SOURCES tst_profilespec.cpp LIBS spoonbot_trajectory)
+spoonbot_add_qtest(NAME tst_paperprofiles SOURCES tst_paperprofiles.cpp LIBS spoonbot_trajectory)
