@@ -1,0 +1,109 @@
+#include "servo.h"
+
+#include <avr/interrupt.h>
+#include <avr/io.h>
+#include <util/atomic.h>
+
+namespace board {
+namespace {
+
+// The compare unit behind each entry of kServoPins.
+struct CompareUnit
+{
+    volatile uint16_t *ocr;  // double-buffered in PWM mode: latched at BOTTOM
+    volatile uint8_t *tccrA; // holds the COMnx1 bit that connects the pin
+    uint8_t comBit;          // COMnx1: clear on match, set at BOTTOM (non-inverting)
+};
+
+const CompareUnit kUnits[kServoCount] = {
+    {&OCR3B, &TCCR3A, _BV(COM3B1)},
+    {&OCR3C, &TCCR3A, _BV(COM3C1)},
+    {&OCR3A, &TCCR3A, _BV(COM3A1)},
+    {&OCR1A, &TCCR1A, _BV(COM1A1)},
+    {&OCR1B, &TCCR1A, _BV(COM1B1)},
+};
+static_assert(kServoPins[0].bit == PE4 && kServoPins[1].bit == PE5 && kServoPins[2].bit == PE3
+                  && kServoPins[3].bit == PB5 && kServoPins[4].bit == PB6,
+              "kUnits must follow the wiring in servopins.h");
+
+volatile uint8_t *portOf(const ServoPin &pin)
+{
+    return pin.port == 'E' ? &PORTE : &PORTB;
+}
+
+volatile uint8_t *ddrOf(const ServoPin &pin)
+{
+    return pin.port == 'E' ? &DDRE : &DDRB;
+}
+
+volatile uint8_t s_framesPending = 0;
+
+constexpr uint16_t kTop = kServoFrameHalfMicros - 1;
+
+} // namespace
+
+void servoInit()
+{
+    for (const ServoPin &pin : kServoPins) {
+        *portOf(pin) &= static_cast<uint8_t>(~_BV(pin.bit));
+        *ddrOf(pin) |= static_cast<uint8_t>(_BV(pin.bit));
+    }
+
+    // Hold both prescalers in reset while configuring so the two timers start in step
+    // and every joint's frame begins within a few cycles of the others.
+    GTCCR = _BV(TSM) | _BV(PSRSYNC);
+    // Mode 14: WGM13:0 = 1110, fast PWM with TOP = ICRn. Outputs stay disconnected
+    // (COM bits 0) until a pulse is requested.
+    TCCR1A = _BV(WGM11);
+    TCCR3A = _BV(WGM31);
+    ICR1 = kTop;
+    ICR3 = kTop;
+    TCNT1 = 0;
+    TCNT3 = 0;
+    TCCR1B = _BV(WGM13) | _BV(WGM12) | _BV(CS11);
+    TCCR3B = _BV(WGM33) | _BV(WGM32) | _BV(CS31);
+    TIMSK1 = _BV(TOIE1); // overflow at TOP marks a frame start
+    GTCCR = 0;
+}
+
+void servoSetPulse(uint8_t joint, uint16_t halfMicros)
+{
+    if (joint >= kServoCount)
+        return;
+    const CompareUnit &unit = kUnits[joint];
+    if (halfMicros > kServoMaxPulseHalfMicros)
+        halfMicros = kServoMaxPulseHalfMicros;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+        if (halfMicros == 0) {
+            // OCR = 0 would still give a 0.5 us spike each frame: disconnect the pin.
+            *unit.tccrA &= static_cast<uint8_t>(~unit.comBit);
+            *portOf(kServoPins[joint]) &= static_cast<uint8_t>(~_BV(kServoPins[joint].bit));
+        } else {
+            // The pulse is high for OCR + 1 ticks (set at BOTTOM, cleared after match).
+            *unit.ocr = static_cast<uint16_t>(halfMicros - 1);
+            *unit.tccrA |= unit.comBit;
+        }
+    }
+}
+
+bool servoTakeFrame()
+{
+    bool taken = false;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+        if (s_framesPending > 0) {
+            s_framesPending = s_framesPending - 1;
+            taken = true;
+        }
+    }
+    return taken;
+}
+
+} // namespace board
+
+ISR(TIMER1_OVF_vect)
+{
+    if (board::s_framesPending < 255)
+        board::s_framesPending = board::s_framesPending + 1;
+}

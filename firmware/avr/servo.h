@@ -1,0 +1,29 @@
+#pragma once
+// Five servo outputs from the 16-bit timers in fast PWM mode 14 (TOP = ICRn = 39999,
+// prescaler 8): 0.5 us ticks, 20 ms frames, jitter-free pulses generated in hardware.
+// Timer3 drives joints 0-2 (pins 2, 3, 5), Timer1 joints 3-4 (pins 11, 12); see
+// servopins.h. Timer1's overflow marks the start of each frame.
+
+#include "servopins.h"
+
+#include <stdint.h>
+
+namespace board {
+
+constexpr uint8_t kServoCount = sizeof kServoPins / sizeof kServoPins[0];
+//! Length of one servo frame [0.5 us ticks] (20 ms).
+constexpr uint16_t kServoFrameHalfMicros = 40000;
+//! Widest pulse the board emits [0.5 us ticks] (3 ms); no hobby servo takes more, so a
+//! larger request is a bug upstream and is clamped rather than passed to the servo.
+constexpr uint16_t kServoMaxPulseHalfMicros = 6000;
+
+//! Starts both timers in step, all outputs low (no pulse), frame interrupt on.
+void servoInit();
+
+//! Pulse width of `joint` from the next frame on [0.5 us ticks]; 0 = no pulse.
+void servoSetPulse(uint8_t joint, uint16_t halfMicros);
+
+//! True (once) for every 20 ms frame that started since the previous call.
+bool servoTakeFrame();
+
+} // namespace board

@@ -1,0 +1,137 @@
+// spoonbot-sim: runs the real firmware .elf on an emulated ATmega2560 at 16 MHz real
+// time, bridges UART0 to a pty and reports servo pulses and UART traffic (eventlog.h).
+//
+//   spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]
+//
+// PTY_LINK is a symlink created to the pty, so several harnesses can run side by side.
+// Runs until SIGTERM/SIGINT or until the firmware crashes.
+
+#include "eventlog.h"
+#include "ptybridge.h"
+#include "pwmrecorder.h"
+#include "wallclockpacer.h"
+
+#include <avr_extint.h>
+#include <sim_avr.h>
+#include <sim_elf.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+namespace {
+
+constexpr uint32_t kCpuHz = 16000000;
+constexpr uint8_t kExternalInterrupts = 8; //!< INT0..INT7 of the ATmega2560
+//! Instructions run between two looks at the pty and the wall clock (~0.1 ms at 16 MHz).
+constexpr int kInstructionsPerSlice = 1000;
+
+volatile std::sig_atomic_t g_stop = 0;
+
+void onSignal(int)
+{
+    g_stop = 1;
+}
+
+struct Options
+{
+    std::string elfPath;
+    std::string ptyLink;
+    std::string pwmCsv;
+    double speed = 1.0; //!< emulated seconds per wall second
+};
+
+bool parse(int argc, char **argv, Options &options)
+{
+    int positional = 0;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "--pwm-csv" && i + 1 < argc) {
+            options.pwmCsv = argv[++i];
+        } else if (arg == "--speed" && i + 1 < argc) {
+            options.speed = std::atof(argv[++i]);
+            if (!(options.speed > 0.0)) {
+                std::fprintf(stderr, "spoonbot-sim: --speed is %s; must be > 0\n", argv[i]);
+                return false;
+            }
+        } else if (positional == 0) {
+            options.elfPath = arg;
+            ++positional;
+        } else if (positional == 1) {
+            options.ptyLink = arg;
+            ++positional;
+        } else {
+            return false;
+        }
+    }
+    return positional == 2;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    Options options;
+    if (!parse(argc, argv, options)) {
+        std::fprintf(stderr,
+                     "usage: spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]\n");
+        return 2;
+    }
+
+    elf_firmware_t firmware{};
+    if (elf_read_firmware(options.elfPath.c_str(), &firmware) != 0) {
+        std::fprintf(stderr, "spoonbot-sim: cannot read %s\n", options.elfPath.c_str());
+        return 1;
+    }
+    avr_t *avr = avr_make_mcu_by_name("atmega2560");
+    if (!avr) {
+        std::fprintf(stderr, "spoonbot-sim: simavr lacks the atmega2560\n");
+        return 1;
+    }
+    avr_init(avr);
+    avr->frequency = kCpuHz;
+    avr_load_firmware(avr, &firmware);
+    avr->frequency = kCpuHz; // the .elf carries no .mmcu section to set it
+    // INT4/INT5 share pins 2/3 with servo outputs; simavr re-polls a low pin every few
+    // cycles for the (unused, disabled) level-triggered interrupts, which slows the
+    // emulation below real time. The firmware never enables external interrupts.
+    for (uint8_t extint = 0; extint < kExternalInterrupts; ++extint)
+        avr_extint_set_strict_lvl_trig(avr, extint, 0);
+
+    sim::EventLog log;
+    if (!log.open(options.pwmCsv)) {
+        std::fprintf(stderr, "spoonbot-sim: cannot write %s\n", options.pwmCsv.c_str());
+        return 1;
+    }
+    sim::PwmRecorder pwm(avr, log);
+    sim::PtyBridge bridge(avr, log);
+    if (!pwm.attach() || !bridge.open(options.ptyLink, '0'))
+        return 1;
+    log.pty(bridge.slavePath());
+
+    std::signal(SIGTERM, onSignal);
+    std::signal(SIGINT, onSignal);
+    sim::WallClockPacer pacer(kCpuHz, options.speed);
+    const auto nowUs = [avr] { return static_cast<double>(avr->cycle) * 1e6 / kCpuHz; };
+
+    while (!g_stop) {
+        for (int i = 0; i < kInstructionsPerSlice; ++i) {
+            const int state = avr_run(avr);
+            if (state == cpu_Done || state == cpu_Crashed) {
+                std::fprintf(stderr, "spoonbot-sim: firmware stopped (state %d) at %.1f us\n",
+                             state, nowUs());
+                return 1;
+            }
+            if (avr->pc == 0)
+                log.reset(nowUs());
+        }
+        pwm.checkSilence();
+        if (bridge.service(pacer.aheadMs(avr->cycle))) {
+            avr_reset(avr);
+            log.connect(nowUs());
+        }
+    }
+    return 0;
+}
