@@ -18,6 +18,10 @@ void CobsWriter::closeBlock()
 
 void CobsWriter::put(uint8_t byte)
 {
+    // A full block (code 0xFF, 254 data bytes) carries no implied zero; it is closed only
+    // when more input follows, so that the encoding is the canonical one.
+    if (m_code == 0xFF)
+        closeBlock();
     if (byte == 0) {
         closeBlock();
         return;
@@ -28,8 +32,6 @@ void CobsWriter::put(uint8_t byte)
         m_out[m_length] = byte;
     ++m_length;
     ++m_code;
-    if (m_code == 0xFF) // 254 data bytes: a block without an implied zero
-        closeBlock();
 }
 
 uint16_t CobsWriter::finish()
