@@ -1,2 +1,3 @@
 spoonbot_add_qtest(NAME tst_profilespec SOURCES tst_profilespec.cpp LIBS spoonbot_trajectory)
 spoonbot_add_qtest(NAME tst_paperprofiles SOURCES tst_paperprofiles.cpp LIBS spoonbot_trajectory)
+spoonbot_add_qtest(NAME tst_trajectoryplanner SOURCES tst_trajectoryplanner.cpp LIBS spoonbot_trajectory)
