@@ -1,0 +1,6 @@
+spoonbot_add_qtest(NAME tst_controller SOURCES tst_controller.cpp controllerfixture.h fakeplatform.h
+                   LIBS spoonbot_firmware_logic PROPERTY)
+spoonbot_add_qtest(NAME tst_controllersafety SOURCES tst_controllersafety.cpp controllerfixture.h fakeplatform.h
+                   LIBS spoonbot_firmware_logic PROPERTY)
+spoonbot_add_qtest(NAME tst_logicmodules SOURCES tst_logicmodules.cpp fakeplatform.h
+                   LIBS spoonbot_firmware_logic PROPERTY)
