@@ -1,1 +1,1 @@
-# Filled by the cycle work.
+spoonbot_add_qtest(NAME tst_viaplanner SOURCES tst_viaplanner.cpp LIBS spoonbot_cycle spoonbot_robot PROPERTY)

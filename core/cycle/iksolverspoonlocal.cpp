@@ -1,0 +1,77 @@
+#include "cycle/iksolverspoonlocal.h"
+
+#include <Eigen/Cholesky>
+
+#include <cmath>
+
+namespace spoonbot {
+
+double pitchDifferenceDeg(double aDeg, double bDeg)
+{
+    double d = std::fmod(aDeg - bDeg, 360.0);
+    if (d > 180.0)
+        d -= 360.0;
+    else if (d <= -180.0)
+        d += 360.0;
+    return d;
+}
+
+IkSolverSpoonLocal::IkSolverSpoonLocal(const RobotModel &model)
+    : m_fk(model)
+    , m_jacobian(model)
+    , m_global(model)
+    , m_limits(model.limits)
+{
+}
+
+void IkSolverSpoonLocal::jntToTaskJac(const JointVector &qDeg, SpoonTaskJacobian &J) const
+{
+    SpoonJacobian full;
+    m_jacobian.jntToJac(qDeg, full);
+    const SpoonPose pose = m_fk.jntToSpoon(qDeg);
+    Eigen::Vector3d outward(pose.tipMm.x(), pose.tipMm.y(), 0.0);
+    if (outward.norm() < 1e-9)
+        outward = Eigen::Vector3d(std::cos(degToRad(qDeg[0])), std::sin(degToRad(qDeg[0])), 0.0);
+    // Turning the handle about outward x z raises it: pitch rate = omega . (outward x z).
+    const Eigen::Vector3d pitchAxis = outward.normalized().cross(Eigen::Vector3d::UnitZ());
+    J.topRows<3>() = full.topRows<3>();
+    J.row(3) = pitchAxis.transpose() * full.bottomRows<3>();
+}
+
+bool IkSolverSpoonLocal::withinLimits(const JointVector &qDeg) const
+{
+    for (int j = 0; j < kJointCount; ++j) {
+        const JointLimits &l = m_limits[static_cast<std::size_t>(j)];
+        if (!(qDeg[j] >= l.minDeg && qDeg[j] <= l.maxDeg))
+            return false;
+    }
+    return true;
+}
+
+Result<JointVector> IkSolverSpoonLocal::cartToJnt(const SpoonTarget &target, const JointVector &seedDeg)
+{
+    m_lastUsedFallback = false;
+    JointVector q = seedDeg;
+    for (m_lastIterations = 0; m_lastIterations <= kMaxIterations; ++m_lastIterations) {
+        const SpoonPose pose = m_fk.jntToSpoon(q);
+        Eigen::Vector4d error;
+        error.head<3>() = target.tipMm - pose.tipMm;
+        error[3] = degToRad(pitchDifferenceDeg(target.pitchDeg, pose.pitchDeg));
+        if (error.head<3>().norm() < kToleranceMm && std::abs(radToDeg(error[3])) < kToleranceDeg) {
+            if (withinLimits(q))
+                return q;
+            break;
+        }
+        if (m_lastIterations == kMaxIterations)
+            break;
+        SpoonTaskJacobian J;
+        jntToTaskJac(q, J);
+        const Eigen::Matrix4d JJt = J * J.transpose() + kDamping * kDamping * Eigen::Matrix4d::Identity();
+        const Eigen::Matrix<double, kJointCount, 1> stepRad = J.transpose() * JJt.ldlt().solve(error);
+        q += stepRad * (180.0 / kPi);
+    }
+    m_lastUsedFallback = true;
+    return m_global.cartToJnt(target, seedDeg);
+}
+
+} // namespace spoonbot

@@ -1,0 +1,27 @@
+#pragma once
+// Peaks of every joint quantity over one segment motion: sampled densely, then each sampled
+// local maximum near the best one refined by golden section (trajectory/peaksearch.h), so a
+// peak between samples is found, not missed.
+
+#include "cycle/jointplan.h"
+#include "trajectory/metrics.h"
+
+#include <array>
+
+namespace spoonbot {
+
+//! Sampling intervals per segment; a quintic has at most four extrema per quantity.
+inline constexpr int kPeakIntervals = 32;
+
+struct MotionPeaks
+{
+    std::array<Peak, kJointCount> highest{};      //!< signed max of q [deg], local time
+    std::array<Peak, kJointCount> lowest{};       //!< signed min of q [deg], local time
+    std::array<Peak, kJointCount> velocity{};     //!< max |v| [deg/s]
+    std::array<Peak, kJointCount> acceleration{}; //!< max |a| [deg/s^2]
+    std::array<Peak, kJointCount> jerk{};         //!< max |j| [deg/s^3]
+};
+
+MotionPeaks scanMotionPeaks(const SegmentMotion &motion);
+
+} // namespace spoonbot

@@ -1,0 +1,62 @@
+#include "cycle/planlimits.h"
+
+#include "cycle/motionpeaks.h"
+
+namespace spoonbot {
+
+namespace {
+
+//! A peak this little above its limit is rounding, not a violation.
+constexpr double kLimitSlack = 1e-9;
+
+bool above(double value, double limit) { return value > limit + kLimitSlack * std::abs(limit) + 1e-12; }
+
+} // namespace
+
+int boundedRates(const SegmentMotion &motion)
+{
+    if (const auto *trajectory = std::get_if<Trajectory>(&motion))
+        return boundedRateCount(trajectory->input().profile);
+    if (const auto *cartesian = std::get_if<CartesianPiece>(&motion))
+        return boundedRateCount(cartesian->timingProfile());
+    return 3;
+}
+
+std::vector<LimitViolation> findLimitViolations(const JointPlan &plan,
+                                                const std::array<JointLimits, kJointCount> &limits)
+{
+    std::vector<LimitViolation> out;
+    for (const PlanSegment &segment : plan.segments()) {
+        const MotionPeaks peaks = scanMotionPeaks(segment.motion);
+        const int rates = boundedRates(segment.motion);
+        for (int joint = 0; joint < kJointCount; ++joint) {
+            const auto u = static_cast<std::size_t>(joint);
+            const JointLimits &l = limits[u];
+            const double t0 = segment.startS;
+            if (above(peaks.highest[u].value, l.maxDeg))
+                out.push_back({joint, LimitQuantity::Position, peaks.highest[u].value, l.maxDeg, t0 + peaks.highest[u].tS, false});
+            if (above(-peaks.lowest[u].value, -l.minDeg))
+                out.push_back({joint, LimitQuantity::Position, peaks.lowest[u].value, l.minDeg, t0 + peaks.lowest[u].tS, false});
+            const std::array<std::pair<const Peak *, double>, 3> checks{
+                {{&peaks.velocity[u], l.maxVelocityDegS},
+                 {&peaks.acceleration[u], l.maxAccelDegS2},
+                 {&peaks.jerk[u], l.maxJerkDegS3}}};
+            for (int m = 1; m <= rates; ++m) {
+                const auto &[peak, limit] = checks[static_cast<std::size_t>(m - 1)];
+                if (above(peak->value, limit))
+                    out.push_back({joint, static_cast<LimitQuantity>(m), peak->value, limit, t0 + peak->tS, false});
+            }
+        }
+    }
+    return out;
+}
+
+Error limitError(const JointPlan &plan, const LimitViolation &violation, const std::string &hint)
+{
+    std::string message = "phase " + plan.phaseAt(violation.tS) + ": " + violation.toString();
+    if (!hint.empty())
+        message += "; " + hint;
+    return Error{ErrorCode::JointLimit, message, violation.joint};
+}
+
+} // namespace spoonbot
