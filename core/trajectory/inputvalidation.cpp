@@ -113,16 +113,16 @@ Status checkPositions(const TrajectoryInput &in)
 {
     for (int i = 0; i < kJointCount; ++i) {
         const JointLimits &l = in.limits[static_cast<std::size_t>(i)];
-        const std::string range = "[" + formatNumber(l.minDeg) + ", " + formatNumber(l.maxDeg) + "] deg";
+        const auto range = [&] { return "[" + formatNumber(l.minDeg) + ", " + formatNumber(l.maxDeg) + "] deg"; };
         if (in.startDeg[i] < l.minDeg || in.startDeg[i] > l.maxDeg) {
             return fail(ErrorCode::JointLimit, i,
                         "start position of " + jointText(i) + " is " + formatNumber(in.startDeg[i])
-                            + " deg; outside the limits " + range);
+                            + " deg; outside the limits " + range());
         }
         if (in.goalDeg[i] < l.minDeg || in.goalDeg[i] > l.maxDeg) {
             return fail(ErrorCode::JointLimit, i,
                         "goal position of " + jointText(i) + " is " + formatNumber(in.goalDeg[i])
-                            + " deg; outside the limits " + range);
+                            + " deg; outside the limits " + range());
         }
     }
     return Done{};
@@ -154,7 +154,6 @@ Status checkBoundaryFeasible(const TrajectoryInput &in)
 {
     const ProfileSpec &p = in.profile;
     const bool polynomial = p.kind == ProfileKind::Polynomial;
-    const std::string name = toString(p);
     for (int i = 0; i < kJointCount; ++i) {
         for (int m = 1; m <= kMaxBoundaryDerivative; ++m) {
             for (const bool atStart : {true, false}) {
@@ -164,11 +163,11 @@ Status checkBoundaryFeasible(const TrajectoryInput &in)
                 const std::string what = boundaryName(atStart, m) + " of " + jointText(i) + " is "
                     + formatNumber(value) + " " + kDerivatives[static_cast<std::size_t>(m)].unit;
                 if (!polynomial)
-                    return fail(ErrorCode::Infeasible, i, name + " is rest-to-rest only; " + what);
+                    return fail(ErrorCode::Infeasible, i, toString(p) + " is rest-to-rest only; " + what);
                 const int count = atStart ? startConditionCount(p.order) : endConditionCount(p.order);
                 if (m >= count) {
                     return fail(ErrorCode::Infeasible, i,
-                                name + " (order " + std::to_string(p.order) + ") cannot meet the " + what
+                                toString(p) + " (order " + std::to_string(p.order) + ") cannot meet the " + what
                                     + "; it needs order >= " + std::to_string(minimumOrderFor(atStart, m)));
                 }
             }

@@ -12,13 +12,13 @@ namespace {
 
 using LongMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
 
-//! d^m/dtau^m of tau^k at tau = 1: k! / (k - m)!
-long double fallingFactorial(int k, int m)
+//! d^m/dtau^m of u^k at u = +-1 with u = 2 tau - 1: 2^m k! / (k - m)! (+-1)^(k - m)
+long double derivativeAtEnd(int k, int m, bool atStart)
 {
     long double value = 1.0L;
     for (int i = 0; i < m; ++i)
-        value *= static_cast<long double>(k - i);
-    return value;
+        value *= 2.0L * static_cast<long double>(k - i);
+    return atStart && (k - m) % 2 != 0 ? -value : value;
 }
 
 LongMatrix boundaryMatrix(int order)
@@ -26,26 +26,28 @@ LongMatrix boundaryMatrix(int order)
     const int n = order + 1;
     const int startCount = startConditionCount(order);
     LongMatrix a = LongMatrix::Zero(n, n);
-    for (int m = 0; m < startCount; ++m)
-        a(m, m) = fallingFactorial(m, m);
+    for (int m = 0; m < startCount; ++m) {
+        for (int k = m; k < n; ++k)
+            a(m, k) = derivativeAtEnd(k, m, true);
+    }
     for (int m = 0; m < endConditionCount(order); ++m) {
         for (int k = m; k < n; ++k)
-            a(startCount + m, k) = fallingFactorial(k, m);
+            a(startCount + m, k) = derivativeAtEnd(k, m, false);
     }
     return a;
 }
 
-//! Peak factors from the tau^k coefficients of the unit rest-to-rest move.
+//! Peak factors (tau-derivatives) from the u^k coefficients of the unit rest-to-rest move.
 RestPeakFactors restPeaksOf(const Eigen::VectorXd &c, int order)
 {
     constexpr int kIntervals = 1024;
-    const auto value = [&](double tau) {
-        return evaluatePolynomial<double>([&](int k) { return c[k]; }, order, tau, 0.0);
+    const auto value = [&](double u) {
+        return evaluatePolynomial<double>([&](int k) { return c[k]; }, order, u, 0.0);
     };
-    RestPeakFactors f;
-    f.velocity = findMaximum([&](double tau) { return std::abs(value(tau).d1); }, 0.0, 1.0, kIntervals).value;
-    f.acceleration = findMaximum([&](double tau) { return std::abs(value(tau).d2); }, 0.0, 1.0, kIntervals).value;
-    f.jerk = findMaximum([&](double tau) { return std::abs(value(tau).d3); }, 0.0, 1.0, kIntervals).value;
+    RestPeakFactors f; // d/dtau = 2 d/du
+    f.velocity = 2.0 * findMaximum([&](double u) { return std::abs(value(u).d1); }, -1.0, 1.0, kIntervals).value;
+    f.acceleration = 4.0 * findMaximum([&](double u) { return std::abs(value(u).d2); }, -1.0, 1.0, kIntervals).value;
+    f.jerk = 8.0 * findMaximum([&](double u) { return std::abs(value(u).d3); }, -1.0, 1.0, kIntervals).value;
     return f;
 }
 
@@ -60,7 +62,7 @@ const PolynomialBasis &PolynomialBasis::instance()
 PolynomialBasis::PolynomialBasis()
 {
     for (int order = 1; order <= kMaxPolynomialOrder; ++order) {
-        // Long double LU: the order-15 matrix has integer entries up to 15!/8!, and the
+        // Long double LU: the order-15 matrix has integer entries up to 2^7 15!/8!, and the
         // inverse is computed once, so spend the precision here.
         const LongMatrix inverse = boundaryMatrix(order).fullPivLu().inverse();
         m_inverse[static_cast<std::size_t>(order)] = inverse.cast<double>();

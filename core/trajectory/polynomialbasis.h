@@ -1,7 +1,10 @@
 #pragma once
-// Polynomials in normalised time tau = t / T on [0, 1]. The boundary matrix A then depends
-// only on the order, so its inverse is computed once per order (thread-safe, at first use)
-// and a plan is one small product: c = A^-1 b for all joints at once, no heap.
+// Polynomials in centred normalised time u = 2 t / T - 1 on [-1, 1]. The boundary matrix A
+// then depends only on the order, so its inverse is computed once per order (thread-safe, at
+// first use) and a plan is one small product: c = A^-1 b for all joints at once, no heap.
+// Centring matters: in powers of t / T an order-15 polynomial has coefficients ~1e8 times
+// its boundary values that cancel at the ends (1e-6 relative error in double); in powers of
+// u they stay small and the ends are met to ~1e-12.
 
 #include "common/types.h"
 #include "trajectory/profilespec.h"
@@ -14,14 +17,14 @@ namespace spoonbot {
 
 inline constexpr int kMaxCoefficients = kMaxPolynomialOrder + 1;
 
-//! Row k = coefficient of tau^k for every joint (rows = order + 1, fixed capacity).
+//! Row k = coefficient of u^k for every joint (rows = order + 1, fixed capacity).
 using CoefficientMatrix = Eigen::Matrix<double, Eigen::Dynamic, kJointCount, Eigen::RowMajor,
                                         kMaxCoefficients, kJointCount>;
 using BasisMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor,
                                   kMaxCoefficients, kMaxCoefficients>;
 
-//! Peaks of |d^m s / d tau^m| of the rest-to-rest polynomial s (0 -> 1); a joint moving
-//! Delta in T peaks at factor * |Delta| / T^m (velocity 1.875 for quintic, ...).
+//! Peaks of |d^m s / d tau^m| (tau = t / T) of the rest-to-rest polynomial s (0 -> 1); a
+//! joint moving Delta in T peaks at factor * |Delta| / T^m (velocity 1.875 for quintic, ...).
 struct RestPeakFactors
 {
     double velocity = 0.0;
@@ -29,23 +32,23 @@ struct RestPeakFactors
     double jerk = 0.0;
 };
 
-//! Value and first three tau-derivatives of a polynomial.
+//! Value and first three derivatives of a polynomial (or shape) in its own variable.
 template <typename Scalar>
 struct PolynomialValue
 {
     Scalar p, d1, d2, d3;
 };
 
-//! Horner with derivatives. `row(k)` returns the tau^k coefficient (a double or a JointVector).
+//! Horner with derivatives at x. `row(k)` returns the x^k coefficient (a double or a JointVector).
 template <typename Scalar, typename Row>
-PolynomialValue<Scalar> evaluatePolynomial(const Row &row, int order, double tau, const Scalar &zero)
+PolynomialValue<Scalar> evaluatePolynomial(const Row &row, int order, double x, const Scalar &zero)
 {
     PolynomialValue<Scalar> r{zero, zero, zero, zero};
     for (int k = order; k >= 0; --k) {
-        r.d3 = r.d3 * tau + r.d2;
-        r.d2 = r.d2 * tau + r.d1;
-        r.d1 = r.d1 * tau + r.p;
-        r.p = r.p * tau + row(k);
+        r.d3 = r.d3 * x + r.d2;
+        r.d2 = r.d2 * x + r.d1;
+        r.d1 = r.d1 * x + r.p;
+        r.p = r.p * x + row(k);
     }
     r.d2 *= 2.0;
     r.d3 *= 6.0;
@@ -59,7 +62,7 @@ public:
     static const PolynomialBasis &instance();
 
     //! A^-1 for `order` (1..kMaxPolynomialOrder): rows of A are the start conditions
-    //! 0..startConditionCount-1 at tau = 0, then the end conditions at tau = 1.
+    //! d^m/dtau^m at u = -1 (m = 0..startConditionCount-1), then the end conditions at u = 1.
     const BasisMatrix &inverse(int order) const { return m_inverse[static_cast<std::size_t>(order)]; }
     const RestPeakFactors &restPeaks(int order) const { return m_restPeaks[static_cast<std::size_t>(order)]; }
 

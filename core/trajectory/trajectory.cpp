@@ -56,19 +56,19 @@ JointState Trajectory::at(double tS) const
         state.q = m_input.goalDeg;
         return state;
     }
-    const double tau = tS / m_durationS;
-    const double invT = 1.0 / m_durationS;
     if (m_input.profile.kind == ProfileKind::Polynomial) {
+        const double du = 2.0 / m_durationS; // du/dt
         const auto row = [&](int k) { return Eigen::Map<const JointVector>(m_coefficients.data() + k * kJointCount); };
         const PolynomialValue<JointVector> p =
-            evaluatePolynomial<JointVector>(row, m_input.profile.order, tau, JointVector::Zero());
+            evaluatePolynomial<JointVector>(row, m_input.profile.order, du * tS - 1.0, JointVector::Zero());
         state.q = p.p;
-        state.v = p.d1 * invT;
-        state.a = p.d2 * (invT * invT);
-        state.j = p.d3 * (invT * invT * invT);
+        state.v = p.d1 * du;
+        state.a = p.d2 * (du * du);
+        state.j = p.d3 * (du * du * du);
         return state;
     }
-    const PolynomialValue<double> s = shapeAt(tau);
+    const double invT = 1.0 / m_durationS;
+    const PolynomialValue<double> s = shapeAt(tS * invT);
     state.q = m_input.startDeg + m_deltaDeg * s.p;
     state.v = m_deltaDeg * (s.d1 * invT);
     state.a = m_deltaDeg * (s.d2 * invT * invT);
@@ -82,18 +82,17 @@ JointSample Trajectory::jointAt(int joint, double tS) const
         return JointSample{m_input.startDeg[joint], 0.0, 0.0, 0.0};
     if (tS > m_durationS)
         return JointSample{m_input.goalDeg[joint], 0.0, 0.0, 0.0};
-    const double tau = tS / m_durationS;
-    const double invT = 1.0 / m_durationS;
-    PolynomialValue<double> p{};
     if (m_input.profile.kind == ProfileKind::Polynomial) {
+        const double du = 2.0 / m_durationS; // du/dt
         const auto row = [&](int k) { return m_coefficients(k, joint); };
-        p = evaluatePolynomial<double>(row, m_input.profile.order, tau, 0.0);
-    } else {
-        const PolynomialValue<double> s = shapeAt(tau);
-        const double delta = m_deltaDeg[joint];
-        p = PolynomialValue<double>{m_input.startDeg[joint] + delta * s.p, delta * s.d1, delta * s.d2, delta * s.d3};
+        const PolynomialValue<double> p = evaluatePolynomial<double>(row, m_input.profile.order, du * tS - 1.0, 0.0);
+        return JointSample{p.p, p.d1 * du, p.d2 * du * du, p.d3 * du * du * du};
     }
-    return JointSample{p.p, p.d1 * invT, p.d2 * invT * invT, p.d3 * invT * invT * invT};
+    const double invT = 1.0 / m_durationS;
+    const PolynomialValue<double> s = shapeAt(tS * invT);
+    const double delta = m_deltaDeg[joint];
+    return JointSample{m_input.startDeg[joint] + delta * s.p, delta * s.d1 * invT, delta * s.d2 * invT * invT,
+                       delta * s.d3 * invT * invT * invT};
 }
 
 Result<std::vector<TimedJointState>> Trajectory::sample(double rateHz) const
@@ -141,10 +140,21 @@ Result<std::vector<double>> Trajectory::coefficients(int joint) const
                          + std::to_string(kJointCount),
                      joint};
     }
-    std::vector<double> perSecond(static_cast<std::size_t>(m_input.profile.order + 1));
-    double scale = 1.0; // 1 / T^k
-    for (std::size_t k = 0; k < perSecond.size(); ++k, scale /= m_durationS)
-        perSecond[k] = m_coefficients(static_cast<Eigen::Index>(k), joint) * scale;
+    // q = sum_k c_k (alpha t - 1)^k with alpha = 2 / T, expanded binomially in long double.
+    const int n = m_input.profile.order;
+    const long double alpha = 2.0L / static_cast<long double>(m_durationS);
+    std::vector<double> perSecond(static_cast<std::size_t>(n + 1));
+    long double alphaPower = 1.0L;
+    for (int power = 0; power <= n; ++power, alphaPower *= alpha) {
+        long double sum = 0.0L;
+        long double binomial = 1.0L; // C(k, power), from k = power up
+        for (int k = power; k <= n; ++k) {
+            const long double sign = (k - power) % 2 == 0 ? 1.0L : -1.0L;
+            sum += sign * binomial * static_cast<long double>(m_coefficients(k, joint));
+            binomial = binomial * static_cast<long double>(k + 1) / static_cast<long double>(k + 1 - power);
+        }
+        perSecond[static_cast<std::size_t>(power)] = static_cast<double>(sum * alphaPower);
+    }
     return perSecond;
 }
 

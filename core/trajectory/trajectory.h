@@ -58,7 +58,7 @@ private:
     TrajectoryInput m_input;
     double m_durationS = 0.0;
     JointVector m_deltaDeg = JointVector::Zero(); //!< [deg] goal - start
-    CoefficientMatrix m_coefficients;             //!< tau^k coefficients (polynomials only) [deg]
+    CoefficientMatrix m_coefficients;             //!< u^k coefficients, u = 2t/T - 1 (polynomials only) [deg]
     JerkShape m_shape;
 };
 

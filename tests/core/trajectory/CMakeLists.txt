@@ -2,3 +2,4 @@ spoonbot_add_qtest(NAME tst_profilespec SOURCES tst_profilespec.cpp LIBS spoonbo
 spoonbot_add_qtest(NAME tst_paperprofiles SOURCES tst_paperprofiles.cpp LIBS spoonbot_trajectory)
 spoonbot_add_qtest(NAME tst_trajectoryplanner SOURCES tst_trajectoryplanner.cpp LIBS spoonbot_trajectory)
 spoonbot_add_qtest(NAME tst_trajectorymetrics SOURCES tst_trajectorymetrics.cpp LIBS spoonbot_trajectory)
+spoonbot_add_qtest(NAME tst_trajectoryproperties SOURCES tst_trajectoryproperties.cpp LIBS spoonbot_trajectory PROPERTY)
