@@ -1,0 +1,13 @@
+#pragma once
+// The transport factory the application uses: "sim" is the simulated robot (one per
+// factory, so a reconnect finds the arm where it was), anything else a serial port.
+
+#include "link/transport.h"
+#include "robot/robotmodel.h"
+
+namespace spoonbot::link {
+
+//! Serial ports by name or path; "sim" → a real-time SimulatedRobot built like `model`.
+TransportFactory defaultTransportFactory(const RobotModel &model);
+
+} // namespace spoonbot::link
