@@ -37,8 +37,18 @@ volatile uint8_t *ddrOf(const ServoPin &pin)
 }
 
 volatile uint8_t s_framesPending = 0;
+// Requested widths [0.5 us ticks], 0 = no pulse. The COMPC interrupt applies them late in
+// the frame, after every pulse has ended: connecting a pin mid-pulse would emit a
+// truncated pulse (a jerk toward another angle), disconnecting one would cut the last
+// short. Written there, an OCR value also takes effect at the same next frame whether
+// or not the part double-buffers OCR (the ATmega2560 does, simavr does not).
+uint16_t s_pulseHalfMicros[kServoCount] = {};
 
 constexpr uint16_t kTop = kServoFrameHalfMicros - 1;
+//! When requested widths are applied [0.5 us ticks after the frame start]: after the
+//! longest pulse, long before the next frame.
+constexpr uint16_t kApplyAtHalfMicros = kServoMaxPulseHalfMicros + 1000;
+static_assert(kApplyAtHalfMicros < kTop, "applied inside the frame");
 
 } // namespace
 
@@ -60,9 +70,10 @@ void servoInit()
     ICR3 = kTop;
     TCNT1 = 0;
     TCNT3 = 0;
+    OCR1C = kApplyAtHalfMicros; // OC1C (pin 13) stays disconnected: only the interrupt
     TCCR1B = _BV(WGM13) | _BV(WGM12) | _BV(CS11);
     TCCR3B = _BV(WGM33) | _BV(WGM32) | _BV(CS31);
-    TIMSK1 = _BV(TOIE1); // overflow at TOP marks a frame start
+    TIMSK1 = _BV(TOIE1) | _BV(OCIE1C); // overflow at TOP marks a frame start
     GTCCR = 0;
 }
 
@@ -70,21 +81,9 @@ void servoSetPulse(uint8_t joint, uint16_t halfMicros)
 {
     if (joint >= kServoCount)
         return;
-    const CompareUnit &unit = kUnits[joint];
     if (halfMicros > kServoMaxPulseHalfMicros)
         halfMicros = kServoMaxPulseHalfMicros;
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
-    {
-        if (halfMicros == 0) {
-            // OCR = 0 would still give a 0.5 us spike each frame: disconnect the pin.
-            *unit.tccrA &= static_cast<uint8_t>(~unit.comBit);
-            *portOf(kServoPins[joint]) &= static_cast<uint8_t>(~_BV(kServoPins[joint].bit));
-        } else {
-            // The pulse is high for OCR + 1 ticks (set at BOTTOM, cleared after match).
-            *unit.ocr = static_cast<uint16_t>(halfMicros - 1);
-            *unit.tccrA |= unit.comBit;
-        }
-    }
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { s_pulseHalfMicros[joint] = halfMicros; }
 }
 
 bool servoTakeFrame()
@@ -106,4 +105,22 @@ ISR(TIMER1_OVF_vect)
 {
     if (board::s_framesPending < 255)
         board::s_framesPending = board::s_framesPending + 1;
+}
+
+ISR(TIMER1_COMPC_vect)
+{
+    using namespace board;
+    for (uint8_t joint = 0; joint < kServoCount; ++joint) {
+        const CompareUnit &unit = kUnits[joint];
+        const uint16_t halfMicros = s_pulseHalfMicros[joint];
+        if (halfMicros != 0) {
+            // High for OCR + 1 ticks: set at BOTTOM, cleared after the match.
+            *unit.ocr = static_cast<uint16_t>(halfMicros - 1);
+            *unit.tccrA |= unit.comBit;
+        } else {
+            // OCR = 0 would still give a 0.5 us spike each frame: disconnect the pin.
+            *unit.tccrA &= static_cast<uint8_t>(~unit.comBit);
+            *portOf(kServoPins[joint]) &= static_cast<uint8_t>(~_BV(kServoPins[joint].bit));
+        }
+    }
 }

@@ -2,7 +2,9 @@
 // Five servo outputs from the 16-bit timers in fast PWM mode 14 (TOP = ICRn = 39999,
 // prescaler 8): 0.5 us ticks, 20 ms frames, jitter-free pulses generated in hardware.
 // Timer3 drives joints 0-2 (pins 2, 3, 5), Timer1 joints 3-4 (pins 11, 12); see
-// servopins.h. Timer1's overflow marks the start of each frame.
+// servopins.h. Timer1's overflow marks the start of each frame; its compare C (3.5 ms
+// into the frame, when every output is low) applies the requested widths, so a servo
+// only ever sees whole pulses and a width set during frame n is emitted from frame n+1.
 
 #include "servopins.h"
 
@@ -20,7 +22,8 @@ constexpr uint16_t kServoMaxPulseHalfMicros = 6000;
 //! Starts both timers in step, all outputs low (no pulse), frame interrupt on.
 void servoInit();
 
-//! Pulse width of `joint` from the next frame on [0.5 us ticks]; 0 = no pulse.
+//! Pulse width of `joint` from the next frame on [0.5 us ticks]; 0 = no pulse (the pin
+//! is disconnected and held low).
 void servoSetPulse(uint8_t joint, uint16_t halfMicros);
 
 //! True (once) for every 20 ms frame that started since the previous call.
