@@ -1,5 +1,6 @@
 add_library(spoonbot_common STATIC
     error.cpp error.h
+    numberformat.cpp numberformat.h
     types.h
 )
 target_include_directories(spoonbot_common PUBLIC ${PROJECT_SOURCE_DIR}/core)

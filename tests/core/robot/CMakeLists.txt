@@ -1,1 +1,2 @@
-# Filled by the robot work.
+spoonbot_add_qtest(NAME tst_robotconfig SOURCES tst_robotconfig.cpp LIBS spoonbot_robot)
+spoonbot_add_qtest(NAME tst_robotvalidation SOURCES tst_robotvalidation.cpp LIBS spoonbot_robot)

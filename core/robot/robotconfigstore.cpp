@@ -1,0 +1,47 @@
+#include "robot/robotconfigstore.h"
+
+#include "robot/robotconfig.h"
+#include "robot/robotvalidation.h"
+
+#include <utility>
+
+namespace spoonbot {
+
+RobotConfigStore::RobotConfigStore(QObject *parent)
+    : QObject(parent), m_model(defaultRobotModel()), m_sourcePath(QString::fromLatin1(kDefaultRobotResource))
+{
+}
+
+Status RobotConfigStore::load(const QString &path)
+{
+    Result<RobotModel> loaded = loadRobotModel(path);
+    if (!loaded)
+        return loaded.error();
+    replace(std::move(loaded).value(), path);
+    return Done{};
+}
+
+Status RobotConfigStore::setModel(const RobotModel &model)
+{
+    if (auto s = validateRobotModel(model); !s)
+        return s;
+    replace(model, QString());
+    return Done{};
+}
+
+Status RobotConfigStore::save(const QString &path)
+{
+    if (auto s = saveRobotModel(m_model, path); !s)
+        return s;
+    m_sourcePath = path;
+    return Done{};
+}
+
+void RobotConfigStore::replace(RobotModel model, QString sourcePath)
+{
+    m_model = std::move(model);
+    m_sourcePath = std::move(sourcePath);
+    emit modelChanged();
+}
+
+} // namespace spoonbot
