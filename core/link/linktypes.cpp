@@ -2,7 +2,7 @@
 
 namespace spoonbot::link {
 
-QString toString(LinkState state)
+QString stateName(LinkState state)
 {
     switch (state) {
     case LinkState::Disconnected: return QStringLiteral("disconnected");

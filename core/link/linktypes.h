@@ -25,7 +25,7 @@ enum class LinkState {
 };
 
 //! "disconnected", "connecting", "ready", ... (logs, status lines).
-QString toString(LinkState state);
+QString stateName(LinkState state);
 
 enum class LinkErrorKind {
     PortMissing,      //!< no such port (unplugged, typo)

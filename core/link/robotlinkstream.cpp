@@ -19,7 +19,7 @@ Status RobotLink::execute(const ExecutablePlan &plan)
     };
     if (m_state != LinkState::Ready)
         return reject(Error{ErrorCode::Infeasible,
-                            "the robot link is " + toString(m_state).toStdString()
+                            "the robot link is " + stateName(m_state).toStdString()
                                 + "; a plan needs it ready (connected, idle, no stop or fault latched)",
                             -1});
     if (!plan.at || !std::isfinite(plan.durationS) || plan.durationS <= 0.0) {
