@@ -91,8 +91,14 @@ void RobotLink::onReply(const proto::Frame &frame)
         error = nak.error;
         free = nak.freeSetpoints;
         nextSeq = nak.nextSeq;
-        // A damaged frame is NAKed anonymously; replies come in order, so it is the oldest.
-        answered = nak.rejectedType == 0 ? m_window.answerOldest() : m_window.answer(frame.seq, lost);
+        if (nak.rejectedType == 0) {
+            // A damaged frame is NAKed anonymously; replies come in order, so it is the
+            // oldest one in flight, and it is as good as lost.
+            if (const auto damaged = m_window.answerOldest())
+                lost.push_back(*damaged);
+        } else {
+            answered = m_window.answer(frame.seq, lost);
+        }
     }
     m_window.setFreeSetpoints(free);
     for (const InFlightFrame &f : lost) {
