@@ -3,6 +3,7 @@
 // offscreen), floor grid, bowls, mouth, ghosts of start/goal, the tip path, mouse camera and a
 // playback bar that scrubs a plan.
 
+#include "common/error.h"
 #include "common/types.h"
 #include "robot/robotmodel.h"
 
@@ -51,8 +52,9 @@ public:
     void setPath(const std::vector<Eigen::Vector3d> &tipPathMm);
 
     //! A plan to play back: duration [s] > 0 and its sampler. Sets the tip path and the
-    //! start/goal ghosts from the plan and puts the scrubber at 0 s.
-    void setPlan(double durationS, PlanSampler sampler);
+    //! start/goal ghosts from the plan and puts the scrubber at 0 s. InvalidArgument (and
+    //! nothing changes) if the duration is not finite and > 0 or the sampler is empty.
+    Status setPlan(double durationS, PlanSampler sampler);
     //! Removes the plan, its path, its ghosts and hides the playback controls.
     void clearPlan();
 
