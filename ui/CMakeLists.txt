@@ -1,1 +1,23 @@
-# Filled by the ui work.
+# spoonbot_ui: the widgets of the application. Logic lives in core (spoonbot_session and
+# below); these files stay thin. UI-2 and UI-3 add their files in their marked blocks.
+set(spoonbot_ui_shell_sources
+    stopbar.cpp stopbar.h
+)
+
+# engineering screen (UI-2): one line per file
+set(spoonbot_ui_engineering_sources
+)
+
+# 3D view (UI-3): one line per file
+set(spoonbot_ui_view3d_sources
+)
+
+add_library(spoonbot_ui STATIC
+    ${spoonbot_ui_shell_sources}
+    ${spoonbot_ui_engineering_sources}
+    ${spoonbot_ui_view3d_sources}
+)
+add_library(spoonbot::ui ALIAS spoonbot_ui)
+target_include_directories(spoonbot_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(spoonbot_ui PUBLIC spoonbot::core Qt6::Widgets Qt6::Charts Qt6::Svg)
+spoonbot_set_warnings(spoonbot_ui)
