@@ -1,0 +1,62 @@
+#pragma once
+// One planned curve of a comparison: its plan, what it does per joint, and the chart
+// samples ready for QLineSeries::replace().
+
+#include "common/error.h"
+#include "cycle/jointplan.h"
+#include "trajectory/metrics.h"
+#include "trajectory/profilespec.h"
+
+#include <QList>
+#include <QPointF>
+#include <QString>
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace spoonbot {
+
+//! The four charted quantities, in chart order.
+enum class CurveQuantity { Position = 0, Velocity, Acceleration, Jerk };
+inline constexpr int kCurveQuantityCount = 4;
+
+struct CurveJointMetrics
+{
+    double peakVelocityDegS = 0.0; //!< [deg/s] largest |v|
+    double peakVelocityTS = 0.0;   //!< [s] where
+    double peakAccelDegS2 = 0.0;   //!< [deg/s^2] largest |a|; inf if a step in v makes it unbounded
+    double peakJerkDegS3 = 0.0;    //!< [deg/s^3] largest |j|; inf if unbounded
+    JointSample start;             //!< at t = 0
+    JointSample middle;            //!< at t = T / 2
+    JointSample end;               //!< at t = T (the profile's own end value, e.g. the paper's parabolic)
+};
+
+struct CurveMetrics
+{
+    std::array<CurveJointMetrics, kJointCount> joints{};
+    std::vector<LimitViolation> violations; //!< every joint limit the curve breaks
+    double maxTipSpeedMmS = 0.0;            //!< [mm/s]
+    double maxTiltDeg = 0.0;                //!< [deg] spoon up-normal from vertical, whole move
+    double maxSpillAngleDeg = 0.0;          //!< [deg] up-normal from the specific force, whole move
+};
+
+struct ComparisonCurve
+{
+    QString label;                      //!< "septic", "smooth (min-jerk)"
+    std::optional<ProfileSpec> profile; //!< empty for the smooth via spline
+    std::optional<Error> error;         //!< why it could not be planned (then nothing else is set)
+    JointPlan plan;                     //!< the executable plan
+    CurveMetrics metrics;
+    //! [quantity][joint] → (t [s], value [deg, deg/s, deg/s^2, deg/s^3]).
+    std::array<std::array<QList<QPointF>, kJointCount>, kCurveQuantityCount> series;
+
+    bool ok() const { return !error.has_value(); }
+};
+
+//! "deg", "deg/s", ... for axis titles and table headers.
+const char *unitOf(CurveQuantity quantity);
+//! "position", "velocity", "acceleration", "jerk"
+const char *toString(CurveQuantity quantity);
+
+} // namespace spoonbot

@@ -1,0 +1,35 @@
+#pragma once
+// Plans every curve of a comparison and measures it: joint peaks and values at 0 / T/2 / T,
+// limit violations, tip speed, spoon tilt and spill angle, plus chart samples.
+
+#include "compare/comparisoncurve.h"
+#include "compare/comparisoninput.h"
+#include "robot/robotmodel.h"
+
+#include <vector>
+
+namespace spoonbot {
+
+class ComparisonPlanner
+{
+public:
+    explicit ComparisonPlanner(const RobotModel &model);
+
+    //! One curve per profile (stop mode on a via path), then the smooth spline if asked;
+    //! a curve that cannot be planned carries its error and no samples.
+    std::vector<ComparisonCurve> plan(const ComparisonInput &input) const;
+
+    //! Chart samples per curve over [0, T] [count]: dense enough for jerk steps to show.
+    static constexpr int kChartSamples = 401;
+    //! Sampling of tip speed, tilt and spill [Hz]: interactive, peaks within ~1 %.
+    static constexpr double kTaskMetricsRateHz = 200.0;
+
+private:
+    ComparisonCurve planSingle(const ComparisonInput &input, const ProfileSpec &profile) const;
+    ComparisonCurve planPath(const ComparisonInput &input, const std::optional<ProfileSpec> &profile) const;
+    void addTaskMetrics(ComparisonCurve &curve) const;
+
+    RobotModel m_model;
+};
+
+} // namespace spoonbot
