@@ -93,6 +93,7 @@ Scene ArmSceneBuilder::build(const SceneInput &input) const
     if (input.ghostGoalDeg)
         addArm(*input.ghostGoalDeg, true, SceneRole::GhostGoal, scene.shapes);
     addArm(input.poseDeg, false, SceneRole::Link, scene.shapes);
+    addDropLine(tipMm(input.poseDeg), scene);
     addMarkers(input, scene);
     addPath(input.tipPathMm, scene.shapes);
     return scene;
@@ -158,13 +159,23 @@ void ArmSceneBuilder::addMarkers(const SceneInput &input, Scene &scene) const
                                                   Eigen::Vector3d::UnitY(), kBowlRadiusMm),
                                           1.0});
         scene.shapes.push_back(disc(SceneRole::Bowl, tip, kMarkerDotRadiusMm));
+        addDropLine(tip, scene);
         const int number = static_cast<int>(i) + 1;
         scene.labels.push_back(SceneLabel{SceneRole::Bowl, number, tip + Eigen::Vector3d(0, 0, 25.0)});
     }
     if (input.mouthTipMm) {
         scene.shapes.push_back(disc(SceneRole::Mouth, *input.mouthTipMm, kMouthRadiusMm));
+        addDropLine(*input.mouthTipMm, scene);
         scene.labels.push_back(SceneLabel{SceneRole::Mouth, 0, *input.mouthTipMm + Eigen::Vector3d(0, 0, 30.0)});
     }
+}
+
+void ArmSceneBuilder::addDropLine(const Eigen::Vector3d &pointMm, Scene &scene) const
+{
+    // A plumb line to the floor and its foot show where a floating point really is.
+    const Eigen::Vector3d footMm(pointMm.x(), pointMm.y(), m_floorZMm);
+    scene.floor.push_back(segment(SceneRole::Grid, pointMm, footMm, 0.8));
+    scene.floor.push_back(disc(SceneRole::Grid, footMm, kMarkerDotRadiusMm));
 }
 
 void ArmSceneBuilder::addPath(const std::vector<Eigen::Vector3d> &tipPathMm, std::vector<SceneShape> &out) const

@@ -43,7 +43,7 @@ struct SceneLabel
 
 struct Scene
 {
-    std::vector<SceneShape> floor;  //!< grid and axes, under everything: drawn first, unsorted
+    std::vector<SceneShape> floor;  //!< grid, axes, plumb lines: under everything, drawn first
     std::vector<SceneShape> shapes; //!< everything else: drawn far to near
     std::vector<SceneLabel> labels; //!< drawn last, on top
 };
@@ -88,6 +88,7 @@ private:
     void addSpoonBowl(const SpoonPose &spoon, SceneRole role, std::vector<SceneShape> &out) const;
     void addFloor(Scene &scene) const;
     void addMarkers(const SceneInput &input, Scene &scene) const;
+    void addDropLine(const Eigen::Vector3d &pointMm, Scene &scene) const;
     void addPath(const std::vector<Eigen::Vector3d> &tipPathMm, std::vector<SceneShape> &out) const;
 
     FkSolverDh m_fk;

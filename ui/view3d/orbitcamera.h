@@ -54,7 +54,7 @@ public:
     //! Pixels per mm at a depth [mm] > 0 (scales thickness and disc sizes with distance).
     double pixelsPerMm(double depthMm) const { return m_focalPx / depthMm; }
 
-    //! Camera basis in world coordinates: right, up, forward (unit, right-handed view).
+    //! Camera basis in world coordinates, unit vectors: right x up = -forward (right-handed).
     const Eigen::Vector3d &right() const { return m_right; }
     const Eigen::Vector3d &up() const { return m_up; }
     const Eigen::Vector3d &forward() const { return m_forward; }
