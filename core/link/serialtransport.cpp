@@ -4,7 +4,8 @@
 
 namespace spoonbot::link {
 
-SerialTransport::SerialTransport(const QString &portName, QObject *parent) : Transport(parent)
+SerialTransport::SerialTransport(const QString &portName, QObject *parent)
+    : Transport(parent), m_name(portName)
 {
     m_port.setPortName(portName);
     connect(&m_port, &QSerialPort::readyRead, this, [this] { emit bytesReceived(m_port.readAll()); });
@@ -30,8 +31,8 @@ bool SerialTransport::open(TransportFailure &failure, QString &message)
         m_port.clearError();
         return true;
     }
-    const QString name = m_port.portName();
-    const QFileInfo file(m_port.portName().startsWith(QLatin1Char('/')) ? name : QStringLiteral("/dev/") + name);
+    const QString &name = m_name;
+    const QFileInfo file(name.startsWith(QLatin1Char('/')) ? name : QStringLiteral("/dev/") + name);
     switch (m_port.error()) {
     case QSerialPort::DeviceNotFoundError:
         failure = TransportFailure::Missing;
@@ -86,7 +87,7 @@ void SerialTransport::onError(QSerialPort::SerialPortError error)
     case QSerialPort::WriteError:
     case QSerialPort::ResourceError:
         if (m_port.isOpen())
-            fail(QStringLiteral("lost port %1: %2").arg(m_port.portName(), m_port.errorString()));
+            fail(QStringLiteral("lost port %1: %2").arg(m_name, m_port.errorString()));
         break;
     default:
         break;

@@ -26,6 +26,7 @@ private:
     void fail(const QString &message);
 
     QSerialPort m_port;
+    QString m_name; //!< as the user gave it (QSerialPort drops "/dev/")
 };
 
 } // namespace spoonbot::link

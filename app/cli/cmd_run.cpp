@@ -1,0 +1,164 @@
+// spoonbot-cli run: connect to the robot (or "sim"), execute one move with a progress line
+// on stderr, print a summary; Ctrl-C stops the robot.
+
+#include "commandlist.h"
+#include "moveoptions.h"
+#include "options.h"
+#include "robotoption.h"
+
+#include "link/portdiscovery.h"
+#include "link/robotlink.h"
+#include "link/transportfactory.h"
+
+#include <QCoreApplication>
+#include <QSocketNotifier>
+#include <QTextStream>
+#include <QTimer>
+
+#include <csignal>
+#include <sys/socket.h>
+#include <unistd.h>
+
+namespace spoonbot::cli {
+
+namespace {
+
+//! Time the parking commands (PAUSE, CLEAR) get before the port closes [ms].
+constexpr int kParkMs = 200;
+
+int g_signalPipe[2] = {-1, -1};
+
+void onSigint(int)
+{
+    const char byte = 1;
+    [[maybe_unused]] const auto written = ::write(g_signalPipe[1], &byte, 1); // async-signal-safe
+}
+
+//! SIGINT → a byte on a socket → a stop request in the event loop.
+class SigintStop
+{
+public:
+    explicit SigintStop(std::function<void()> onInterrupt)
+    {
+        if (::socketpair(AF_UNIX, SOCK_STREAM, 0, g_signalPipe) != 0)
+            return;
+        m_notifier = std::make_unique<QSocketNotifier>(g_signalPipe[0], QSocketNotifier::Read);
+        QObject::connect(m_notifier.get(), &QSocketNotifier::activated, [onInterrupt] {
+            char byte = 0;
+            [[maybe_unused]] const auto read = ::read(g_signalPipe[0], &byte, 1);
+            onInterrupt();
+        });
+        std::signal(SIGINT, onSigint);
+    }
+    ~SigintStop()
+    {
+        std::signal(SIGINT, SIG_DFL);
+        m_notifier.reset();
+        for (int &fd : g_signalPipe) {
+            if (fd >= 0)
+                ::close(fd);
+            fd = -1;
+        }
+    }
+
+private:
+    std::unique_ptr<QSocketNotifier> m_notifier;
+};
+
+} // namespace
+
+int runRun(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Execute one move on the robot: connect, stream, report progress on stderr, print a summary. "
+        "Ctrl-C stops the robot."));
+    parser.addOption({QStringLiteral("port"),
+                      QStringLiteral("Serial port or pty path, or 'sim' (default: the first Arduino, else sim)."),
+                      QStringLiteral("PATH")});
+    parser.addOption({QStringLiteral("profile"), QStringLiteral("Profile of the move (see plan --help)."),
+                      QStringLiteral("NAME"), QStringLiteral("quintic")});
+    addMoveOptions(parser);
+    addRobotOption(parser);
+    if (const auto exit = parseArguments(parser, arguments))
+        return *exit;
+    const auto model = robotFromOptions(parser);
+    if (!model)
+        return failInput(model.error());
+    const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")));
+    if (!trajectory)
+        return failInput(trajectory.error());
+    const ExecutablePlan plan = toExecutablePlan(*trajectory);
+    const QString port = parser.isSet(QStringLiteral("port")) ? parser.value(QStringLiteral("port"))
+                                                              : link::defaultPortName();
+
+    QTextStream err(stderr);
+    QTextStream out(stdout);
+    link::RobotLink robot(link::defaultTransportFactory(*model));
+    int exitCode = kExitFailure;
+    bool interrupted = false;
+    const auto finish = [&](int code) {
+        exitCode = code;
+        QTimer::singleShot(kParkMs, [&] {
+            robot.disconnectFrom();
+            QCoreApplication::exit(exitCode);
+        });
+    };
+
+    QObject::connect(&robot, &link::RobotLink::connected, [&](const link::LinkInfo &info) {
+        err << "connected to " << info.displayName << " (firmware " << info.firmwareVersion << ")\n";
+        err.flush();
+        const Status started = robot.execute(plan);
+        if (!started)
+            finish(kExitBadInput); // the error was printed by errorOccurred
+    });
+    QObject::connect(&robot, &link::RobotLink::progress, [&](double executedS, double durationS, const QString &phase) {
+        err << QStringLiteral("\r%1 %  %2 / %3 s  %4   ")
+                   .arg(100.0 * executedS / durationS, 5, 'f', 1)
+                   .arg(executedS, 0, 'f', 2)
+                   .arg(durationS, 0, 'f', 2)
+                   .arg(phase);
+        err.flush();
+    });
+    QObject::connect(&robot, &link::RobotLink::errorOccurred, [&](const link::LinkError &error) {
+        err << "\nspoonbot-cli: " << error.message << '\n';
+        err.flush();
+    });
+    QObject::connect(&robot, &link::RobotLink::disconnected, [&](const QString &) {
+        QCoreApplication::exit(exitCode);
+    });
+    QObject::connect(&robot, &link::RobotLink::stopped, [&] {
+        err << (interrupted ? "\nstopped on Ctrl-C; the arm holds\n" : "\nstopped; the arm holds\n");
+        finish(kExitFailure);
+    });
+    QObject::connect(&robot, &link::RobotLink::stateChanged, [&](link::LinkState state) {
+        if (state == link::LinkState::Faulted)
+            finish(kExitFailure);
+    });
+    QObject::connect(&robot, &link::RobotLink::finished, [&](const link::PlanSummary &s) {
+        err << '\n';
+        out << "duration_s: " << QString::number(s.durationS, 'f', 3) << '\n'
+            << "setpoints: " << s.setpoints << '\n'
+            << "max_tracking_error_deg: " << QString::number(s.maxTrackingErrorDeg, 'f', 3)
+            << "   (firmware-commanded vs plan)\n"
+            << "underruns: " << s.planUnderruns << '\n'
+            << "naks: " << s.naks << '\n'
+            << "reply_timeouts: " << s.replyTimeouts << '\n'
+            << "resent_setpoints: " << s.resentSetpoints << '\n'
+            << "crc_errors: " << s.crcErrors << '\n';
+        out.flush();
+        finish(kExitOk);
+    });
+    const SigintStop sigint([&] {
+        interrupted = true;
+        robot.stop();
+        QTimer::singleShot(1000, [&] { finish(kExitFailure); }); // if no reply comes
+    });
+
+    robot.connectTo(port, *model);
+    if (robot.state() == link::LinkState::Disconnected)
+        return kExitFailure; // could not open: the error was printed
+    return QCoreApplication::exec();
+}
+
+} // namespace spoonbot::cli
