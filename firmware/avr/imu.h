@@ -13,7 +13,8 @@ constexpr uint16_t kImuRetryMs = 1000;
 
 void imuInit();
 
-//! Call every main-loop pass; talks to the sensor only when a sample is due.
+//! Call once per servo frame, right after the tick; talks to the sensor only when a
+//! sample is due.
 void imuPoll(uint32_t nowMs);
 
 //! Latest sample [mg] in the sensor frame; false while the sensor is missing.

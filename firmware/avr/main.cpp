@@ -1,6 +1,7 @@
 // The Arduino Mega 2560 firmware: the board modules under the portable fw::Controller.
 // The main loop never blocks: host bytes go to the controller as they arrive, each
-// 20 ms PWM frame gives exactly one servoTick(), and the watchdog guards against a stall.
+// 20 ms PWM frame gives exactly one servoTick() and one IMU sample, and the watchdog
+// guards against a stall.
 
 #include "avrplatform.h"
 #include "clock.h"
@@ -34,10 +35,13 @@ int main()
         int16_t byte;
         while ((byte = board::serialRead()) >= 0)
             g_controller.receive(static_cast<uint8_t>(byte));
-        if (board::servoTakeFrame())
+        if (board::servoTakeFrame()) {
             g_controller.servoTick();
+            // Right after the tick, so even a bus timeout (missing sensor) cannot delay
+            // a tick past the point where its pulse widths are applied (servo.h).
+            board::imuPoll(board::clockMillis());
+        }
         g_controller.poll();
-        board::imuPoll(board::clockMillis());
         board::watchdogKick();
     }
 }

@@ -10,6 +10,8 @@ namespace spoonbot::test {
 namespace {
 
 constexpr int kHarnessStartMs = 20000; //!< [ms] wall time for the pty to appear
+constexpr int kHelloAttempts = 5;
+constexpr int kHelloWaitMs = 5000; //!< [ms] wall time per HELLO_REQUEST
 constexpr int kHeartbeatMs = 25; //!< [ms] well inside the 100 ms interval, even when busy
 
 bool isReply(uint8_t type)
@@ -59,16 +61,19 @@ bool HilSession::start(QString *why)
         *why = QStringLiteral("the harness did not see the port open");
         return false;
     }
-    // The boot HELLO may race the open; ask for one, as a host must be able to.
-    sendRaw(QByteArray(1, '\0'));
-    const auto reply = waitReply(sendCommand(proto::MsgType::HelloRequest));
-    const auto hello = reply ? unpackFrame<proto::Hello>(*reply) : std::nullopt;
-    if (!hello) {
-        *why = QStringLiteral("no HELLO in answer to HELLO_REQUEST");
-        return false;
+    // The boot HELLO may race the open; ask for one, as a host must be able to, and ask
+    // again if the request was lost while the pty settled.
+    for (int attempt = 0; attempt < kHelloAttempts; ++attempt) {
+        sendRaw(QByteArray(1, '\0'));
+        const auto reply = waitReply(sendCommand(proto::MsgType::HelloRequest), kHelloWaitMs);
+        const auto hello = reply ? unpackFrame<proto::Hello>(*reply) : std::nullopt;
+        if (hello) {
+            m_hello = *hello;
+            return true;
+        }
     }
-    m_hello = *hello;
-    return true;
+    *why = QStringLiteral("no HELLO in answer to %1 HELLO_REQUESTs").arg(kHelloAttempts);
+    return false;
 }
 
 uint8_t HilSession::sendCommand(proto::MsgType type)
@@ -87,6 +92,7 @@ void HilSession::sendRaw(const QByteArray &wire)
 
 void HilSession::writeWire(const QByteArray &wire)
 {
+    m_bytesSent += wire.size();
     m_port.write(wire);
     m_port.flush();
 }
@@ -222,6 +228,25 @@ void HilSession::wait(int wallMs)
     QTest::qWait(wallMs);
 }
 
+double HilSession::rxTimeUs(qint64 index)
+{
+    double tUs = -1.0;
+    const bool reported = QTest::qWaitFor(
+        [&] {
+            qint64 end = 0;
+            for (const RxChunk &chunk : m_rx) {
+                end += chunk.bytes;
+                if (index < end) {
+                    tUs = chunk.tUs;
+                    return true;
+                }
+            }
+            return false;
+        },
+        kWaitMs);
+    return reported ? tUs : -1.0;
+}
+
 double HilSession::pulseAt(int joint, double tUs) const
 {
     double pulse = 0.0;
@@ -253,8 +278,8 @@ void HilSession::readHarness()
         m_nowUs = std::max(m_nowUs, tUs);
         if (kind == "pwm" && fields.size() == 4)
             m_pwm.append({tUs, fields[2].toInt(), fields[3].toDouble()});
-        else if (kind == "rx")
-            m_rxUs.append(tUs);
+        else if (kind == "rx" && fields.size() == 3)
+            m_rx.append({tUs, fields[2].toLongLong()});
         else if (kind == "connect")
             m_connected = true;
         else if (kind == "reset")

@@ -105,8 +105,13 @@ public:
 
     int frameCount() const { return static_cast<int>(m_frames.size()); }
     const QList<PwmEvent> &pwm() const { return m_pwm; }
-    //! Emulated times of host bytes entering the UART [us].
-    const QList<double> &rxTimesUs() const { return m_rxUs; }
+    //! Emulated time at which the last host byte entered the UART [us], -1 if none.
+    double lastRxUs() const { return m_rx.isEmpty() ? -1.0 : m_rx.last().tUs; }
+    //! Bytes written to the port so far; the next frame's bytes start at this index.
+    qint64 bytesSent() const { return m_bytesSent; }
+    //! Emulated time at which host byte `index` (0-based) entered the UART [us]; waits
+    //! for the harness's report; -1 after kWaitMs.
+    double rxTimeUs(qint64 index);
     //! Latest emulated time reported by the harness [us].
     double nowUs() const { return m_nowUs; }
     //! Waits for `wallMs` of real time, processing events.
@@ -129,7 +134,13 @@ private:
     QByteArray m_harnessLine;
     QList<RxFrame> m_frames;
     QList<PwmEvent> m_pwm;
-    QList<double> m_rxUs;
+    struct RxChunk
+    {
+        double tUs = 0.0; //!< [us]
+        qint64 bytes = 0;
+    };
+    QList<RxChunk> m_rx; //!< host bytes entering the UART, in order
+    qint64 m_bytesSent = 0;
     QString m_ptyPath;
     bool m_connected = false; //!< the harness saw the port open and reset the AVR
     double m_nowUs = 0.0;     //!< [us]

@@ -135,6 +135,8 @@ void TestHilLink::badFramesAreNakedWithoutMotion()
         return (s.flags & proto::kFlagStarved) != 0;
     });
     QVERIFY(holding);
+    // The last setpoint is emitted a frame after its tick: let its report arrive.
+    QVERIFY(m_session->waitUntilUs(m_session->nowUs() + 3 * 20000.0));
     const int pwmBefore = int(m_session->pwm().size());
 
     const int from = m_session->frameCount();

@@ -1,0 +1,182 @@
+// The robot link end to end through QSerialPort against the real firmware on the emulated
+// Mega (spoonbot-sim): a plan executed, a cut cable held by the firmware within its host
+// timeout (from the harness's pulse log), and the emulator vanishing → one disconnect.
+
+#include "common/testmain.h"
+#include "core/link/faultytransport.h"
+
+#include "link/robotlink.h"
+#include "link/serialtransport.h"
+#include "robot/robotconfig.h"
+#include "trajectory/planner.h"
+
+#include <QElapsedTimer>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+#include <cmath>
+
+using namespace spoonbot;
+using namespace spoonbot::link;
+
+namespace {
+
+constexpr int kWaitMs = 60000; //!< [ms] wall; the emulator may run slower than real time
+
+//! spoonbot-sim on the firmware .elf, with its report parsed: pty, host bytes, pulses.
+class Emulator
+{
+public:
+    Emulator()
+    {
+        QObject::connect(&m_process, &QProcess::readyReadStandardOutput, [this] { read(); });
+        m_process.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+        m_process.start(QStringLiteral(SPOONBOT_SIM_PATH), {QStringLiteral(SPOONBOT_FIRMWARE_ELF), path()});
+    }
+    ~Emulator() { kill(); }
+
+    QString path() const { return m_dir.filePath(QStringLiteral("uart0")); }
+    bool ready() { return QTest::qWaitFor([this] { return m_pty; }, 20000); }
+    void kill()
+    {
+        if (m_process.state() != QProcess::NotRunning) {
+            m_process.kill();
+            m_process.waitForFinished(3000);
+        }
+    }
+    double lastRxUs() const { return m_lastRxUs; }      //!< [us] emulated
+    double lastPwmChangeUs() const { return m_lastPwmUs; } //!< [us] emulated
+    double pulseUs(int joint) const { return m_pulseUs[static_cast<std::size_t>(joint)]; }
+
+private:
+    void read()
+    {
+        m_line += m_process.readAllStandardOutput();
+        int end;
+        while ((end = m_line.indexOf('\n')) >= 0) {
+            const QList<QByteArray> f = m_line.left(end).split(' ');
+            m_line.remove(0, end + 1);
+            if (f.value(0) == "pty")
+                m_pty = true;
+            else if (f.value(0) == "rx" && f.size() >= 2)
+                m_lastRxUs = f[1].toDouble();
+            else if (f.value(0) == "pwm" && f.size() >= 4) {
+                m_lastPwmUs = f[1].toDouble();
+                m_pulseUs[static_cast<std::size_t>(f[2].toInt()) % 5] = f[3].toDouble();
+            }
+        }
+    }
+
+    QTemporaryDir m_dir;
+    QProcess m_process;
+    QByteArray m_line;
+    bool m_pty = false;
+    double m_lastRxUs = -1.0;
+    double m_lastPwmUs = -1.0;
+    std::array<double, 5> m_pulseUs{};
+};
+
+ExecutablePlan move(const RobotModel &model, const JointVector &to, double durationS)
+{
+    TrajectoryInput input;
+    input.startDeg = model.homeDeg;
+    input.goalDeg = to;
+    input.profile = *parseProfile("quintic");
+    input.durationS = durationS;
+    input.limits = model.limits;
+    return toExecutablePlan(*planTrajectory(input));
+}
+
+JointVector target()
+{
+    JointVector q;
+    q << 60.0, 110.0, 25.0, -15.0, -60.0;
+    return q;
+}
+
+} // namespace
+
+class TestLinkHil : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void executesAPlanThroughTheEmulatedMega()
+    {
+        Emulator emulator;
+        QVERIFY(emulator.ready());
+        const RobotModel model = defaultRobotModel();
+        RobotLink link([](const QString &name) { return std::make_unique<SerialTransport>(name); });
+        QSignalSpy finished(&link, &RobotLink::finished);
+        link.connectTo(emulator.path(), model);
+        QVERIFY(QTest::qWaitFor([&] { return link.state() == LinkState::Ready; }, kWaitMs));
+        QVERIFY(link.execute(move(model, target(), 2.0)).ok());
+        QVERIFY(QTest::qWaitFor([&] { return finished.count() == 1; }, kWaitMs));
+        const auto summary = finished.first().first().value<PlanSummary>();
+        qInfo("emulator: %d setpoints, underruns %d, crc errors %d, naks %d, timeouts %d, max tracking %.3f deg",
+              summary.setpoints, summary.planUnderruns, summary.crcErrors, summary.naks, summary.replyTimeouts,
+              summary.maxTrackingErrorDeg);
+        QCOMPARE(summary.planUnderruns, 0);
+        QCOMPARE(summary.crcErrors, 0);
+        QCOMPARE(summary.maxTrackingErrorDeg, 0.0);
+        hilWait(300);
+        for (int j = 0; j < kJointCount; ++j) {
+            const ServoCalibration &servo = model.calibration[static_cast<std::size_t>(j)];
+            const double expectedUs = servo.zeroPulseUs + servo.direction * servo.usPerDeg * target()[j];
+            QVERIFY2(std::abs(emulator.pulseUs(j) - expectedUs) <= 0.5,
+                     qPrintable(QStringLiteral("joint %1: %2 us, expected %3 us").arg(j + 1).arg(emulator.pulseUs(j)).arg(expectedUs)));
+        }
+    }
+
+    void aCutCableMidMotionIsHeldByTheFirmwareWithin300Ms()
+    {
+        Emulator emulator;
+        QVERIFY(emulator.ready());
+        const RobotModel model = defaultRobotModel();
+        spoonbot::test::FaultyTransport *cable = nullptr;
+        QElapsedTimer wall;
+        wall.start();
+        RobotLink link([&](const QString &name) {
+            auto faulty = std::make_unique<spoonbot::test::FaultyTransport>(
+                std::make_unique<SerialTransport>(name), [&] { return wall.elapsed(); }, 1u);
+            cable = faulty.get();
+            return faulty;
+        });
+        link.connectTo(emulator.path(), model);
+        QVERIFY(QTest::qWaitFor([&] { return link.state() == LinkState::Ready; }, kWaitMs));
+        QVERIFY(link.execute(move(model, target(), 4.0)).ok());
+        QVERIFY(QTest::qWaitFor([&] { return link.state() == LinkState::Running; }, kWaitMs));
+        hilWait(1000);
+        cable->sever();
+        hilWait(2000);
+        const double holdMs = (emulator.lastPwmChangeUs() - emulator.lastRxUs()) / 1000.0;
+        qInfo("emulator: last host byte -> last pulse change %.1f ms emulated", holdMs);
+        QVERIFY(emulator.lastRxUs() > 0.0);
+        QVERIFY(holdMs <= 300.0 + 20.0);
+    }
+
+    void theEmulatorVanishingIsOneDisconnectWithoutSpinning()
+    {
+        Emulator emulator;
+        QVERIFY(emulator.ready());
+        RobotLink link([](const QString &name) { return std::make_unique<SerialTransport>(name); });
+        link.connectTo(emulator.path(), defaultRobotModel());
+        QVERIFY(QTest::qWaitFor([&] { return link.state() == LinkState::Ready; }, kWaitMs));
+        QSignalSpy disconnected(&link, &RobotLink::disconnected);
+        QSignalSpy errors(&link, &RobotLink::errorOccurred);
+        QSignalSpy states(&link, &RobotLink::stateChanged);
+        emulator.kill();
+        hilWait(1500);
+        QCOMPARE(disconnected.count(), 1);
+        QVERIFY2(errors.count() <= 1, qPrintable(QString::number(errors.count())));
+        QCOMPARE(states.count(), 1);
+        QCOMPARE(link.state(), LinkState::Disconnected);
+    }
+
+private:
+    static void hilWait(int ms) { QTest::qWait(ms); }
+};
+
+SPOONBOT_TEST_MAIN_CORE(TestLinkHil)
+#include "tst_link_hil.moc"
