@@ -3,7 +3,7 @@
 #include "cycle/jointplan.h"
 #include "cycle/planlimits.h"
 #include "cycle/viaplanner.h"
-#include "trajectory/numberformat.h"
+#include "common/numberformat.h"
 #include "trajectory/planner.h"
 
 #include <Eigen/Eigenvalues>
@@ -16,7 +16,7 @@ namespace {
 
 std::string point(const Eigen::Vector3d &p)
 {
-    return "(" + formatNumber(p.x()) + ", " + formatNumber(p.y()) + ", " + formatNumber(p.z()) + ") mm";
+    return "(" + formatNumber(p.x(), 6) + ", " + formatNumber(p.y(), 6) + ", " + formatNumber(p.z(), 6) + ") mm";
 }
 
 Error lineError(const CartesianLineInput &in, const Error &e, const std::string &where)
@@ -54,7 +54,7 @@ Result<std::vector<JointVector>> CartesianLinePlanner::solveNodes(const Cartesia
     for (int k = 1; k <= intervals; ++k) {
         const double sMm = lengthMm * k / intervals;
         const SpoonTarget target{start.tipMm + sMm * direction, start.pitchDeg};
-        const std::string where = "at s = " + formatNumber(sMm) + " mm " + point(target.tipMm);
+        const std::string where = "at s = " + formatNumber(sMm, 6) + " mm " + point(target.tipMm);
         Result<JointVector> q = m_ik.cartToJnt(target, nodes.back());
         if (!q)
             return lineError(in, q.error(), where);
@@ -62,8 +62,8 @@ Result<std::vector<JointVector>> CartesianLinePlanner::solveNodes(const Cartesia
         const double step = (*q - nodes.back()).cwiseAbs().maxCoeff();
         if (step > kMaxNodeStepDeg) {
             return Error{ErrorCode::Infeasible, in.name + " " + where + ": inverse kinematics jumps "
-                                                    + formatNumber(step) + " deg to another branch; limit is "
-                                                    + formatNumber(kMaxNodeStepDeg) + " deg per node"};
+                                                    + formatNumber(step, 6) + " deg to another branch; limit is "
+                                                    + formatNumber(kMaxNodeStepDeg, 6) + " deg per node"};
         }
         SpoonTaskJacobian J;
         m_ik.jntToTaskJac(*q, J);
@@ -73,8 +73,8 @@ Result<std::vector<JointVector>> CartesianLinePlanner::solveNodes(const Cartesia
                                                             JJt, Eigen::EigenvaluesOnly).eigenvalues()[0]));
         if (smallest < kMinSingularValueMm) {
             return Error{ErrorCode::Singular, in.name + " " + where + ": the arm is near a singular configuration "
-                                                  "(smallest task singular value " + formatNumber(smallest)
-                                                  + " mm/rad; at least " + formatNumber(kMinSingularValueMm)
+                                                  "(smallest task singular value " + formatNumber(smallest, 6)
+                                                  + " mm/rad; at least " + formatNumber(kMinSingularValueMm, 6)
                                                   + " mm/rad needed)"};
         }
         nodes.push_back(*q);
@@ -135,7 +135,7 @@ Result<CartesianPiece> CartesianLinePlanner::planLine(const CartesianLineInput &
         }
         if (intervals * 2 > kMaxIntervals) {
             return Error{ErrorCode::Infeasible, in.name + " from " + point(start.tipMm) + ": the joint path strays "
-                                                    + formatNumber(offMm) + " mm / " + formatNumber(offDeg)
+                                                    + formatNumber(offMm, 6) + " mm / " + formatNumber(offDeg, 6)
                                                     + " deg from the line even with " + std::to_string(intervals)
                                                     + " intervals"};
         }

@@ -55,6 +55,8 @@ public:
 
     Result<CartesianPiece> planLine(const CartesianLineInput &input);
 
+    //! Joint limits the lines must keep (the model's by default).
+    void setJointLimits(const std::array<JointLimits, kJointCount> &limits) { m_limits = limits; }
     IkSolverSpoonLocal &ik() { return m_ik; }
     //! Nodes and global-IK fallbacks of the last line (diagnostics).
     int lastNodeCount() const { return m_lastNodeCount; }

@@ -1,6 +1,6 @@
 #include "cycle/jointplan.h"
 
-#include "trajectory/numberformat.h"
+#include "common/numberformat.h"
 
 #include <algorithm>
 #include <cmath>
@@ -73,11 +73,11 @@ std::vector<PhaseSpan> JointPlan::phases() const
 Result<std::vector<TimedJointState>> JointPlan::sample(double rateHz) const
 {
     if (!std::isfinite(rateHz) || rateHz <= 0.0)
-        return Error{ErrorCode::InvalidArgument, "sample rate is " + formatNumber(rateHz) + " Hz; must be > 0"};
+        return Error{ErrorCode::InvalidArgument, "sample rate is " + formatNumber(rateHz, 6) + " Hz; must be > 0"};
     const double count = std::floor(m_durationS * rateHz) + 2.0;
     if (count > static_cast<double>(Trajectory::kMaxSamples)) {
-        return Error{ErrorCode::InvalidArgument, "sample rate " + formatNumber(rateHz) + " Hz gives "
-                                                     + formatNumber(count) + " samples; at most "
+        return Error{ErrorCode::InvalidArgument, "sample rate " + formatNumber(rateHz, 6) + " Hz gives "
+                                                     + formatNumber(count, 6) + " samples; at most "
                                                      + std::to_string(Trajectory::kMaxSamples)};
     }
     std::vector<TimedJointState> samples;

@@ -29,6 +29,13 @@ JointSample jointOf(const JointState &s, int joint)
 
 MotionPeaks scanMotionPeaks(const SegmentMotion &motion)
 {
+    PeakThresholds all;
+    all.fill(JointVector::Constant(-INFINITY));
+    return scanMotionPeaks(motion, all);
+}
+
+MotionPeaks scanMotionPeaks(const SegmentMotion &motion, const PeakThresholds &refineAbove)
+{
     constexpr int n = kPeakIntervals;
     const double durationS = motionDurationS(motion);
     const double step = durationS / n;
@@ -48,7 +55,9 @@ MotionPeaks scanMotionPeaks(const SegmentMotion &motion)
                 if (values[static_cast<std::size_t>(i)] > best.value)
                     best = Extremum{values[static_cast<std::size_t>(i)], i == n ? durationS : i * step};
             }
-            const double threshold = best.value - (1.0 - peaksearch::kCandidateFraction) * std::abs(best.value);
+            const double threshold =
+                std::max(best.value - (1.0 - peaksearch::kCandidateFraction) * std::abs(best.value),
+                         refineAbove[static_cast<std::size_t>(which)][joint]);
             const auto f = [&motion, joint, which](double t) {
                 return quantityOf(std::visit([joint, t](const auto &m) { return m.jointAt(joint, t); }, motion), which);
             };

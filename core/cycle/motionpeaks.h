@@ -22,6 +22,15 @@ struct MotionPeaks
     std::array<Peak, kJointCount> jerk{};         //!< max |j| [deg/s^3]
 };
 
+//! Quantity order of PeakThresholds: signed max q, -min q, |v|, |a|, |j|.
+inline constexpr int kPeakQuantities = 5;
+//! Per quantity and joint: sampled local maxima below this are taken as sampled, not refined.
+using PeakThresholds = std::array<JointVector, kPeakQuantities>;
+
+//! Peaks with every candidate refined (those within 10 % of the sampled best).
 MotionPeaks scanMotionPeaks(const SegmentMotion &motion);
+//! Peaks where only candidates at or above `refineAbove` are refined: cheap when a caller
+//! only needs to know whether a limit is crossed.
+MotionPeaks scanMotionPeaks(const SegmentMotion &motion, const PeakThresholds &refineAbove);
 
 } // namespace spoonbot

@@ -8,6 +8,24 @@ namespace {
 
 //! A peak this little above its limit is rounding, not a violation.
 constexpr double kLimitSlack = 1e-9;
+//! Sampled peaks within this share of a limit (or of the position range) are refined; a
+//! sampled peak of these smooth motions is never further below the true one.
+constexpr double kRefineMargin = 0.1;
+
+PeakThresholds refineNearLimits(const std::array<JointLimits, kJointCount> &limits)
+{
+    PeakThresholds t;
+    for (int j = 0; j < kJointCount; ++j) {
+        const JointLimits &l = limits[static_cast<std::size_t>(j)];
+        const double margin = kRefineMargin * (l.maxDeg - l.minDeg);
+        t[0][j] = l.maxDeg - margin;
+        t[1][j] = -l.minDeg - margin;
+        t[2][j] = (1.0 - kRefineMargin) * l.maxVelocityDegS;
+        t[3][j] = (1.0 - kRefineMargin) * l.maxAccelDegS2;
+        t[4][j] = (1.0 - kRefineMargin) * l.maxJerkDegS3;
+    }
+    return t;
+}
 
 bool above(double value, double limit) { return value > limit + kLimitSlack * std::abs(limit) + 1e-12; }
 
@@ -26,8 +44,9 @@ std::vector<LimitViolation> findLimitViolations(const JointPlan &plan,
                                                 const std::array<JointLimits, kJointCount> &limits)
 {
     std::vector<LimitViolation> out;
+    const PeakThresholds thresholds = refineNearLimits(limits);
     for (const PlanSegment &segment : plan.segments()) {
-        const MotionPeaks peaks = scanMotionPeaks(segment.motion);
+        const MotionPeaks peaks = scanMotionPeaks(segment.motion, thresholds);
         const int rates = boundedRates(segment.motion);
         for (int joint = 0; joint < kJointCount; ++joint) {
             const auto u = static_cast<std::size_t>(joint);

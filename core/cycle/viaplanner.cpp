@@ -3,7 +3,7 @@
 #include "cycle/minimumjerkspline.h"
 #include "cycle/motionpeaks.h"
 #include "cycle/planlimits.h"
-#include "trajectory/numberformat.h"
+#include "common/numberformat.h"
 #include "trajectory/planner.h"
 #include "trajectory/polynomialbasis.h"
 
@@ -30,7 +30,7 @@ Status validate(const ViaInput &in)
     for (std::size_t k = 0; k < in.durationsS.size(); ++k) {
         if (!std::isfinite(in.durationsS[k]) || in.durationsS[k] <= 0.0) {
             return Error{ErrorCode::InvalidArgument, "time of segment " + std::to_string(k + 1) + " is "
-                                                         + formatNumber(in.durationsS[k]) + " s; must be > 0"};
+                                                         + formatNumber(in.durationsS[k], 6) + " s; must be > 0"};
         }
     }
     for (int j = 0; j < kJointCount; ++j) {
@@ -50,8 +50,8 @@ Status validate(const ViaInput &in)
             }
             if (q < l.minDeg || q > l.maxDeg) {
                 return Error{ErrorCode::JointLimit, "waypoint " + std::to_string(w + 1) + " joint " + std::to_string(j + 1)
-                                                        + " is " + formatNumber(q) + " deg; limits are "
-                                                        + formatNumber(l.minDeg) + ".." + formatNumber(l.maxDeg) + " deg",
+                                                        + " is " + formatNumber(q, 6) + " deg; limits are "
+                                                        + formatNumber(l.minDeg, 6) + ".." + formatNumber(l.maxDeg, 6) + " deg",
                              j};
             }
         }
@@ -86,19 +86,42 @@ std::vector<double> restQuinticDurationsS(const ViaInput &in)
     return durations;
 }
 
-//! The factor k >= 0 by which stretching time makes the worst rate just touch its limit.
-double loadFactor(const std::vector<QuinticPiece> &pieces, const std::array<JointLimits, kJointCount> &limits)
+//! Per joint, v / vMax, sqrt(a / aMax), cbrt(j / jMax) at its worst: the time stretch that
+//! makes that rate just touch its limit.
+double loadOf(const MotionPeaks &p, const std::array<JointLimits, kJointCount> &limits)
 {
     double k = 0.0;
-    for (const QuinticPiece &piece : pieces) {
-        const MotionPeaks p = scanMotionPeaks(SegmentMotion(piece));
-        for (int j = 0; j < kJointCount; ++j) {
-            const auto u = static_cast<std::size_t>(j);
-            k = std::max({k, p.velocity[u].value / limits[u].maxVelocityDegS,
-                          std::sqrt(p.acceleration[u].value / limits[u].maxAccelDegS2),
-                          std::cbrt(p.jerk[u].value / limits[u].maxJerkDegS3)});
-        }
+    for (int j = 0; j < kJointCount; ++j) {
+        const auto u = static_cast<std::size_t>(j);
+        k = std::max({k, p.velocity[u].value / limits[u].maxVelocityDegS,
+                      std::sqrt(p.acceleration[u].value / limits[u].maxAccelDegS2),
+                      std::cbrt(p.jerk[u].value / limits[u].maxJerkDegS3)});
     }
+    return k;
+}
+
+//! The factor k >= 0 by which stretching time makes the worst rate just touch its limit:
+//! sampled first, then refined only where the load comes near the sampled worst.
+double loadFactor(const std::vector<QuinticPiece> &pieces, const std::array<JointLimits, kJointCount> &limits)
+{
+    PeakThresholds none;
+    none.fill(JointVector::Constant(INFINITY));
+    double sampled = 0.0;
+    for (const QuinticPiece &piece : pieces)
+        sampled = std::max(sampled, loadOf(scanMotionPeaks(SegmentMotion(piece), none), limits));
+    constexpr double kNear = 0.95;
+    PeakThresholds near;
+    near.fill(JointVector::Constant(INFINITY));
+    for (int j = 0; j < kJointCount; ++j) {
+        const JointLimits &l = limits[static_cast<std::size_t>(j)];
+        const double r = kNear * sampled;
+        near[2][j] = r * l.maxVelocityDegS;
+        near[3][j] = r * r * l.maxAccelDegS2;
+        near[4][j] = r * r * r * l.maxJerkDegS3;
+    }
+    double k = 0.0;
+    for (const QuinticPiece &piece : pieces)
+        k = std::max(k, loadOf(scanMotionPeaks(SegmentMotion(piece), near), limits));
     return k;
 }
 

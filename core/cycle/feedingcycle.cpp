@@ -1,0 +1,260 @@
+#include "cycle/feedingcycle.h"
+
+#include "common/numberformat.h"
+#include "cycle/planmetrics.h"
+
+#include <cmath>
+
+namespace spoonbot {
+
+namespace {
+
+//! Jerk limit of the approach and retreat lines per unit of their acceleration limit [1/s].
+constexpr double kApproachJerkPerAccel = 10.0;
+//! Samples per segment when measuring the tip speed and acceleration of a joint leg.
+constexpr int kTipSamples = 64;
+//! Share of g sin(max spill angle) a carrying leg may accelerate the tip with.
+constexpr double kSpillMargin = 0.9;
+
+struct TipPeaks
+{
+    double speedMmS = 0.0;
+    double accelMmS2 = 0.0;
+};
+
+//! Tip speed and acceleration of a joint plan by differences of FK on a fine grid.
+TipPeaks tipPeaks(const JointPlan &plan, const FkSolverDh &fk)
+{
+    TipPeaks peaks;
+    for (const PlanSegment &segment : plan.segments()) {
+        const double h = segment.durationS / kTipSamples;
+        Eigen::Vector3d before = fk.jntToSpoon(motionAt(segment.motion, 0.0).q).tipMm;
+        Eigen::Vector3d here = fk.jntToSpoon(motionAt(segment.motion, h).q).tipMm;
+        for (int k = 2; k <= kTipSamples; ++k) {
+            const Eigen::Vector3d after = fk.jntToSpoon(motionAt(segment.motion, k * h).q).tipMm;
+            peaks.speedMmS = std::max(peaks.speedMmS, (after - before).norm() / (2.0 * h));
+            peaks.accelMmS2 = std::max(peaks.accelMmS2, (after - 2.0 * here + before).norm() / (h * h));
+            before = here;
+            here = after;
+        }
+    }
+    return peaks;
+}
+
+Error prefixed(const char *what, const Error &e)
+{
+    return Error{e.code, std::string(what) + ": " + e.message, e.joint};
+}
+
+Status validate(const FeedingPoses &poses, const CycleParameters &p)
+{
+    const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
+    if (poses.bowls.empty())
+        return Error{ErrorCode::InvalidArgument, "bowls: none given; at least one is needed"};
+    if (p.bowl < 0 || p.bowl >= static_cast<int>(poses.bowls.size())) {
+        return Error{ErrorCode::InvalidArgument, "bowl " + std::to_string(p.bowl + 1) + " does not exist; there are "
+                                                     + std::to_string(poses.bowls.size())};
+    }
+    const BowlPose &bowl = poses.bowls[static_cast<std::size_t>(p.bowl)];
+    if (!(std::isfinite(bowl.dipDepthMm) && bowl.dipDepthMm >= 0.0))
+        return Error{ErrorCode::InvalidArgument, "dip_depth_mm is " + formatNumber(bowl.dipDepthMm, 6) + " mm; must be >= 0"};
+    if (!(std::isfinite(bowl.scoopLengthMm) && bowl.scoopLengthMm >= 0.0)) {
+        return Error{ErrorCode::InvalidArgument,
+                     "scoop_length_mm is " + formatNumber(bowl.scoopLengthMm, 6) + " mm; must be >= 0"};
+    }
+    if (!positive(p.approachDistanceMm)) {
+        return Error{ErrorCode::InvalidArgument,
+                     "approach distance is " + formatNumber(p.approachDistanceMm, 6) + " mm; must be > 0"};
+    }
+    if (!positive(p.approachSpeedMmS))
+        return Error{ErrorCode::InvalidArgument, "approach speed is " + formatNumber(p.approachSpeedMmS, 6) + " mm/s; must be > 0"};
+    if (!positive(p.approachAccelMmS2)) {
+        return Error{ErrorCode::InvalidArgument,
+                     "approach acceleration is " + formatNumber(p.approachAccelMmS2, 6) + " mm/s^2; must be > 0"};
+    }
+    if (!(std::isfinite(p.dwellS) && p.dwellS >= 0.0))
+        return Error{ErrorCode::InvalidArgument, "dwell is " + formatNumber(p.dwellS, 6) + " s; must be >= 0"};
+    if (!(positive(p.maxSpillAngleDeg) && p.maxSpillAngleDeg < 90.0)) {
+        return Error{ErrorCode::InvalidArgument,
+                     "max spill angle is " + formatNumber(p.maxSpillAngleDeg, 6) + " deg; must be in (0, 90)"};
+    }
+    if (!positive(p.maxTiltDeg))
+        return Error{ErrorCode::InvalidArgument, "max tilt is " + formatNumber(p.maxTiltDeg, 6) + " deg; must be > 0"};
+    if (!stopsAtRest(p.profile)) {
+        return Error{ErrorCode::Infeasible, "profile " + toString(p.profile)
+                                                + " does not start and end at rest; a feeding cycle needs one that does"};
+    }
+    return Done{};
+}
+
+//! Unit horizontal direction of the spoon handle (its heading).
+Eigen::Vector3d heading(const SpoonPose &pose)
+{
+    Eigen::Vector3d forward = pose.T_base_tool.linear().col(0);
+    forward.z() = 0.0;
+    return forward.normalized();
+}
+
+} // namespace
+
+bool isCarryingPhase(const std::string &phase)
+{
+    return phase == "lift" || phase == "transit" || phase == "approach" || phase == "dwell";
+}
+
+FeedingCyclePlanner::FeedingCyclePlanner(const RobotModel &model)
+    : m_model(model)
+    , m_lines(model)
+    , m_ik(model)
+{
+}
+
+Result<JointVector> FeedingCyclePlanner::resolve(const TaughtPose &pose, const char *name, const JointVector &seedDeg)
+{
+    if (pose.jointsDeg)
+        return *pose.jointsDeg;
+    Result<JointVector> q = m_ik.cartToJnt(pose.tip, seedDeg);
+    if (!q)
+        return prefixed(name, q.error());
+    return q;
+}
+
+Result<JointVector> FeedingCyclePlanner::level(const JointVector &taughtDeg, const char *name)
+{
+    const SpoonPose pose = m_lines.ik().fk().jntToSpoon(taughtDeg);
+    const double levelPitchDeg = std::abs(pose.pitchDeg) > 90.0 ? 180.0 : 0.0;
+    Result<JointVector> q = m_lines.ik().cartToJnt(SpoonTarget{pose.tipMm, levelPitchDeg}, taughtDeg);
+    if (!q)
+        return Error{q.error().code, std::string(name) + " with the spoon level: " + q.error().message, q.error().joint};
+    return q;
+}
+
+Status FeedingCyclePlanner::line(JointPlan &plan, const char *phase, const JointVector &startDeg,
+                                 const Eigen::Vector3d &goalMm, const ProfileSpec &profile, const PathLimits &limits,
+                                 JointVector &endDeg)
+{
+    CartesianLineInput in;
+    in.startDeg = startDeg;
+    in.goalMm = goalMm;
+    in.profile = profile;
+    in.limits = limits;
+    in.name = phase;
+    Result<CartesianPiece> piece = m_lines.planLine(in);
+    if (!piece)
+        return piece.error();
+    endDeg = piece->nodesDeg().back();
+    plan.append(phase, std::move(piece).value(), isCarryingPhase(phase));
+    return Done{};
+}
+
+Status FeedingCyclePlanner::joints(JointPlan &plan, const char *phase, const JointVector &fromDeg,
+                                   const JointVector &toDeg, const CycleParameters &parameters)
+{
+    ViaInput in;
+    in.waypointsDeg = {fromDeg, toDeg};
+    in.mode = parameters.mode;
+    in.profile = parameters.profile;
+    in.limits = m_scaledLimits;
+    in.phase = phase;
+    in.carrying = isCarryingPhase(phase);
+    Result<JointPlan> leg = planVia(in);
+    if (!leg)
+        return prefixed(phase, leg.error());
+    // A uniform time stretch k divides tip speed by k and tip acceleration by k^2.
+    const TipPeaks tip = tipPeaks(*leg, m_lines.ik().fk());
+    const double allowedAccelMmS2 =
+        kSpillMargin * kGravityMS2 * 1000.0 * std::sin(degToRad(parameters.maxSpillAngleDeg));
+    double stretch = std::max(1.0, tip.speedMmS / speedSettings(parameters.preset).legTipSpeedMmS);
+    if (in.carrying)
+        stretch = std::max(stretch, std::sqrt(tip.accelMmS2 / allowedAccelMmS2));
+    if (stretch > 1.0) {
+        for (const PlanSegment &segment : leg->segments())
+            in.durationsS.push_back(segment.durationS * stretch);
+        leg = planVia(in);
+        if (!leg)
+            return prefixed(phase, leg.error());
+    }
+    plan.append(*leg);
+    return Done{};
+}
+
+Result<FeedingPlan> FeedingCyclePlanner::plan(const FeedingPoses &poses, const CycleParameters &p)
+{
+    if (Status valid = validate(poses, p); !valid)
+        return valid.error();
+    const SpeedSettings speed = speedSettings(p.preset);
+    m_scaledLimits = m_model.limits;
+    for (JointLimits &l : m_scaledLimits) {
+        l.maxVelocityDegS *= speed.jointLimitFraction;
+        l.maxAccelDegS2 *= speed.jointLimitFraction;
+        l.maxJerkDegS3 *= speed.jointLimitFraction;
+    }
+    m_lines.setJointLimits(m_scaledLimits);
+    const PathLimits approachLimits{p.approachSpeedMmS, p.approachAccelMmS2, p.approachAccelMmS2 * kApproachJerkPerAccel};
+    const BowlPose &bowl = poses.bowls[static_cast<std::size_t>(p.bowl)];
+    const FkSolverDh &fk = m_lines.ik().fk();
+
+    Result<JointVector> home = resolve(poses.home, "home", m_model.homeDeg);
+    if (!home)
+        return home.error();
+    Result<JointVector> bowlTaught = resolve(bowl.above, "bowl", *home);
+    if (!bowlTaught)
+        return bowlTaught.error();
+    Result<JointVector> above = level(*bowlTaught, "bowl");
+    if (!above)
+        return above.error();
+    m_aboveBowlDeg = *above;
+    Result<JointVector> mouthTaught = resolve(poses.mouth, "mouth", *above);
+    if (!mouthTaught)
+        return mouthTaught.error();
+    Result<JointVector> mouth = level(*mouthTaught, "mouth");
+    if (!mouth)
+        return mouth.error();
+    const SpoonPose mouthPose = fk.jntToSpoon(*mouth);
+    const Eigen::Vector3d approachMm = mouthPose.tipMm - p.approachDistanceMm * heading(mouthPose);
+    Result<JointVector> approachStart =
+        m_lines.ik().cartToJnt(SpoonTarget{approachMm, mouthPose.pitchDeg}, *mouth);
+    if (!approachStart)
+        return prefixed("approach start", approachStart.error());
+
+    FeedingPlan out;
+    JointPlan &plan = out.plan;
+    if (Status s = joints(plan, "to_bowl", *home, *above, p); !s)
+        return s.error();
+    JointVector q = *above;
+    const Eigen::Vector3d down(0.0, 0.0, -bowl.dipDepthMm);
+    const SpoonPose abovePose = fk.jntToSpoon(*above);
+    if (bowl.dipDepthMm > 0.0) {
+        if (Status s = line(plan, "dip", q, abovePose.tipMm + down, p.profile, speed.bowlPath, q); !s)
+            return s.error();
+    }
+    const Eigen::Vector3d scoopEndMm = abovePose.tipMm + down + bowl.scoopLengthMm * heading(abovePose);
+    if (bowl.scoopLengthMm > 0.0) {
+        if (Status s = line(plan, "scoop", q, scoopEndMm, p.profile, speed.bowlPath, q); !s)
+            return s.error();
+    }
+    if (bowl.dipDepthMm > 0.0) {
+        if (Status s = line(plan, "lift", q, scoopEndMm - down, p.profile, speed.bowlPath, q); !s)
+            return s.error();
+    }
+    if (Status s = joints(plan, "transit", q, *approachStart, p); !s)
+        return s.error();
+    if (Status s = line(plan, "approach", *approachStart, mouthPose.tipMm, p.profile, approachLimits, q); !s)
+        return s.error();
+
+    JointPlan retreat;
+    JointVector back = q;
+    if (Status s = line(retreat, "retreat", q, approachMm, p.profile, approachLimits, back); !s)
+        return s.error();
+    if (Status s = joints(retreat, "return", back, *home, p); !s)
+        return s.error();
+    if (p.dwellS > 0.0) {
+        plan.append("dwell", HoldPiece(q, p.dwellS), true);
+        plan.append(retreat);
+    } else {
+        out.afterContinue = std::move(retreat);
+    }
+    return out;
+}
+
+} // namespace spoonbot

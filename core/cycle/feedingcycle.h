@@ -1,0 +1,65 @@
+#pragma once
+// The feeding cycle: one call turns the taught poses into the whole motion of one press of
+// Feed, with named phases:
+//   to_bowl (joints) → dip (line down) → scoop (line along the spoon's heading) → lift
+//   (line up) → transit (joints) → approach (line, slow, along the spoon's heading into the
+//   mouth) → dwell → retreat (the approach line backwards) → return (joints, to home).
+//
+// Level by construction: the bowl and mouth poses keep their taught tip positions, but the
+// planner solves them again with IK at pitch 0 (or 180, whichever is nearer the taught
+// pitch), so every waypoint from above the bowl to the mouth is level. The lines hold that
+// pitch; the joint-space transit between two level waypoints stays level too, because the
+// spoon pitch of this arm is a fixed linear function of joints 2-5 and every joint leg
+// (spline or synchronised profile) interpolates the joints linearly in their data. The
+// metrics verify it (planmetrics.h).
+//
+// With dwellS == 0 the plan ends at the mouth and the retreat is a second plan, to run when
+// the user presses Done.
+
+#include "common/error.h"
+#include "cycle/cartesianline.h"
+#include "cycle/cycleinput.h"
+#include "cycle/jointplan.h"
+#include "robot/robotmodel.h"
+
+#include <optional>
+
+namespace spoonbot {
+
+struct FeedingPlan
+{
+    JointPlan plan; //!< home → mouth, and with a dwell also dwell, retreat and return
+    //! dwellS == 0: retreat and return, run after the user's explicit continue.
+    std::optional<JointPlan> afterContinue;
+};
+
+//! Phases whose spoon carries food (tilt and spill matter): lift, transit, approach, dwell.
+bool isCarryingPhase(const std::string &phase);
+
+class FeedingCyclePlanner
+{
+public:
+    explicit FeedingCyclePlanner(const RobotModel &model);
+
+    //! Validates, then plans; errors name the phase or pose and the reason.
+    Result<FeedingPlan> plan(const FeedingPoses &poses, const CycleParameters &parameters);
+
+    //! The bowl pose solved level (the start of the dip) [deg], from the last plan().
+    const JointVector &lastAboveBowlDeg() const { return m_aboveBowlDeg; }
+
+private:
+    Result<JointVector> resolve(const TaughtPose &pose, const char *name, const JointVector &seedDeg);
+    Result<JointVector> level(const JointVector &taughtDeg, const char *name);
+    Status line(JointPlan &plan, const char *phase, const JointVector &startDeg, const Eigen::Vector3d &goalMm,
+                const ProfileSpec &profile, const PathLimits &limits, JointVector &endDeg);
+    Status joints(JointPlan &plan, const char *phase, const JointVector &fromDeg, const JointVector &toDeg,
+                  const CycleParameters &parameters);
+
+    RobotModel m_model;
+    std::array<JointLimits, kJointCount> m_scaledLimits{};
+    CartesianLinePlanner m_lines;
+    IkSolverSpoonSearch m_ik;
+    JointVector m_aboveBowlDeg = JointVector::Zero();
+};
+
+} // namespace spoonbot
