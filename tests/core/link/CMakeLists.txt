@@ -1,3 +1,5 @@
 spoonbot_add_qtest(NAME tst_robotlink SOURCES tst_robotlink.cpp simbench.h LIBS spoonbot_link)
 spoonbot_add_qtest(NAME tst_linkfaults SOURCES tst_linkfaults.cpp faultytransport.cpp faultytransport.h simbench.h
                    LIBS spoonbot_link)
+# Minutes of emulated motion (seconds of wall time): opt-in, `ctest -L soak`.
+spoonbot_add_qtest(NAME tst_linksoak SOURCES tst_linksoak.cpp simbench.h LIBS spoonbot_link LABELS soak)
