@@ -1,1 +1,19 @@
-# Filled by the app work.
+# spoonbot-cli: the command-line tool.
+qt_add_executable(spoonbot-cli
+    cli/main.cpp
+    cli/command.h cli/commands.cpp cli/commandlist.h
+    cli/options.cpp cli/options.h
+    cli/robotoption.cpp cli/robotoption.h
+    cli/moveoptions.cpp cli/moveoptions.h
+    cli/jsonout.cpp cli/jsonout.h
+    cli/cmd_fk.cpp
+    cli/cmd_ik.cpp
+    cli/cmd_plan.cpp
+    cli/cmd_coeffs.cpp
+    cli/cmd_compare.cpp
+)
+set_target_properties(spoonbot-cli PROPERTIES MACOSX_BUNDLE OFF)
+target_compile_definitions(spoonbot-cli PRIVATE SPOONBOT_VERSION="${PROJECT_VERSION}")
+target_link_libraries(spoonbot-cli PRIVATE spoonbot::core Qt6::Core)
+spoonbot_set_warnings(spoonbot-cli)
+install(TARGETS spoonbot-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

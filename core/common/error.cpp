@@ -2,7 +2,7 @@
 
 namespace spoonbot {
 
-const char *toString(ErrorCode code)
+const char *errorCodeName(ErrorCode code)
 {
     switch (code) {
     case ErrorCode::Ok: return "ok";
@@ -19,7 +19,7 @@ const char *toString(ErrorCode code)
 
 std::string Error::toString() const
 {
-    return std::string(spoonbot::toString(code)) + ": " + message;
+    return std::string(errorCodeName(code)) + ": " + message;
 }
 
 } // namespace spoonbot

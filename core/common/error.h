@@ -20,8 +20,9 @@ enum class ErrorCode {
     Io,                //!< a file could not be read or written
 };
 
-//! Stable lowercase name of a code, e.g. "joint_limit" (used in JSON and logs).
-const char *toString(ErrorCode code);
+//! Stable lowercase name of a code, e.g. "joint_limit" (used in JSON and logs). Not called
+//! toString: QTest would find it by ADL in QCOMPARE and delete[] the static string.
+const char *errorCodeName(ErrorCode code);
 
 struct Error
 {

@@ -65,7 +65,7 @@ void addRateViolations(const Trajectory &tr, int joint, const JointMetrics &jm, 
 
 } // namespace
 
-const char *toString(LimitQuantity quantity)
+const char *quantityName(LimitQuantity quantity)
 {
     switch (quantity) {
     case LimitQuantity::Position: return "position";
@@ -90,7 +90,7 @@ const char *unitOf(LimitQuantity quantity)
 std::string LimitViolation::toString() const
 {
     const std::string unit = unitOf(quantity);
-    const std::string head = std::string(spoonbot::toString(quantity)) + " of joint " + std::to_string(joint + 1);
+    const std::string head = std::string(quantityName(quantity)) + " of joint " + std::to_string(joint + 1);
     if (unbounded) {
         return head + " is unbounded at t = " + formatNumber(tS)
             + " s (a lower derivative steps there); limit is " + formatNumber(limit) + " " + unit;

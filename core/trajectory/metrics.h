@@ -14,7 +14,7 @@ namespace spoonbot {
 enum class LimitQuantity { Position, Velocity, Acceleration, Jerk };
 
 //! "position", "velocity", "acceleration", "jerk"
-const char *toString(LimitQuantity quantity);
+const char *quantityName(LimitQuantity quantity);
 //! "deg", "deg/s", "deg/s^2", "deg/s^3"
 const char *unitOf(LimitQuantity quantity);
 

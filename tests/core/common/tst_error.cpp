@@ -28,7 +28,7 @@ private slots:
     {
         QFETCH(int, code);
         QFETCH(QString, name);
-        QCOMPARE(QString::fromLatin1(toString(static_cast<ErrorCode>(code))), name);
+        QCOMPARE(QString::fromLatin1(errorCodeName(static_cast<ErrorCode>(code))), name);
     }
 
     void errorToStringPrefixesTheCode()

@@ -18,11 +18,10 @@ using namespace spoonbot;
 
 namespace {
 
-// QCOMPARE on ErrorCode itself would find spoonbot::toString(ErrorCode) by ADL and free
-// its static string; compare the stable names instead.
+// Compare the stable names: a failure then prints "joint_limit" rather than a number.
 QString codeOf(const Error &error)
 {
-    return QString::fromLatin1(toString(error.code));
+    return QString::fromLatin1(errorCodeName(error.code));
 }
 
 QJsonValue parseValue(const QByteArray &json)

@@ -23,7 +23,7 @@ QStringList jointFiveViolations(const TrajectoryMetrics &m)
     QStringList out;
     for (const LimitViolation &v : m.violations) {
         if (v.joint == kPaperJoint)
-            out << QString("%1%2%3").arg(toString(v.quantity)).arg(v.unbounded ? "~" : "@").arg(v.tS);
+            out << QString("%1%2%3").arg(quantityName(v.quantity)).arg(v.unbounded ? "~" : "@").arg(v.tS);
     }
     return out;
 }

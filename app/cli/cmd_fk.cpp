@@ -1,0 +1,59 @@
+// spoonbot-cli fk --joints J1,...,J5: spoon pose by forward kinematics.
+
+#include "commandlist.h"
+#include "jsonout.h"
+#include "options.h"
+#include "robotoption.h"
+
+#include "kinematics/fksolverdh.h"
+
+#include <QTextStream>
+
+namespace spoonbot::cli {
+
+int runFk(const QStringList &arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Spoon tip position [mm], rotation and pitch [deg] for joint angles [deg]."));
+    parser.addOption({QStringLiteral("joints"), QStringLiteral("Five joint angles [deg]."), QStringLiteral("J1,...,J5")});
+    addRobotOption(parser);
+    addFormatOption(parser, {QStringLiteral("text"), QStringLiteral("json")});
+    if (const auto exit = parseArguments(parser, arguments))
+        return *exit;
+
+    const auto format = formatOption(parser, {QStringLiteral("text"), QStringLiteral("json")});
+    if (!format)
+        return failInput(format.error());
+    if (!parser.isSet(QStringLiteral("joints")))
+        return failInput(QStringLiteral("--joints is required (five angles in deg)"));
+    const auto joints = parseJointList(parser.value(QStringLiteral("joints")), QStringLiteral("joints"), QStringLiteral("deg"));
+    if (!joints)
+        return failInput(joints.error());
+    const auto model = robotFromOptions(parser);
+    if (!model)
+        return failInput(model.error());
+
+    const SpoonPose pose = FkSolverDh(*model).jntToSpoon(*joints);
+    const Eigen::Matrix3d rotation = pose.T_base_tool.rotation();
+    if (*format == Format::Json) {
+        QJsonArray rows;
+        for (int r = 0; r < 3; ++r)
+            rows.append(toJsonArray(Eigen::Vector3d(rotation.row(r).transpose())));
+        printJson({{QStringLiteral("joints_deg"), toJsonArray(*joints)},
+                   {QStringLiteral("position_mm"), toJsonArray(pose.tipMm)},
+                   {QStringLiteral("rotation"), rows},
+                   {QStringLiteral("pitch_deg"), pose.pitchDeg},
+                   {QStringLiteral("up_normal"), toJsonArray(pose.upNormal)}});
+        return kExitOk;
+    }
+    QTextStream out(stdout);
+    out << "position_mm: " << joinNumbers(pose.tipMm, 3) << '\n';
+    out << "rotation:\n";
+    for (int r = 0; r < 3; ++r)
+        out << "  " << joinNumbers(rotation.row(r).transpose(), 6) << '\n';
+    out << "pitch_deg: " << QString::number(pose.pitchDeg, 'f', 3) << '\n';
+    out << "up_normal: " << joinNumbers(pose.upNormal, 6) << '\n';
+    return kExitOk;
+}
+
+} // namespace spoonbot::cli

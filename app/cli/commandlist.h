@@ -1,0 +1,16 @@
+#pragma once
+// The entry point of every subcommand (one file each: cmd_<name>.cpp).
+
+#include "command.h"
+
+#include <QStringList>
+
+namespace spoonbot::cli {
+
+int runFk(const QStringList &arguments);
+int runIk(const QStringList &arguments);
+int runPlan(const QStringList &arguments);
+int runCoeffs(const QStringList &arguments);
+int runCompare(const QStringList &arguments);
+
+} // namespace spoonbot::cli

@@ -1,0 +1,19 @@
+#include "command.h"
+
+#include "commandlist.h"
+
+namespace spoonbot::cli {
+
+const QList<Command> &commands()
+{
+    static const QList<Command> list = {
+        {"fk", "Spoon pose from joint angles", runFk},
+        {"ik", "Joint angles for a spoon tip position and pitch", runIk},
+        {"plan", "Plan one synchronized move and sample it", runPlan},
+        {"coeffs", "Polynomial coefficients of a move, per joint", runCoeffs},
+        {"compare", "Compare profiles at 0, T/2, T and their peaks (paper Table VII)", runCompare},
+    };
+    return list;
+}
+
+} // namespace spoonbot::cli

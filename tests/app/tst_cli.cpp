@@ -1,0 +1,226 @@
+// Runs the built spoonbot-cli and checks its outputs, formats and exit codes.
+
+#include "common/testmain.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QtTest/QTest>
+
+namespace {
+
+struct Run
+{
+    int exitCode = -1;
+    QByteArray out;
+    QString err;
+};
+
+Run runCli(const QStringList &arguments)
+{
+    QProcess process;
+    process.start(QStringLiteral(SPOONBOT_CLI_PATH), arguments);
+    if (!process.waitForFinished(60000))
+        qFatal("spoonbot-cli did not finish");
+    return {process.exitCode(), process.readAllStandardOutput(), QString::fromUtf8(process.readAllStandardError())};
+}
+
+QJsonObject runJson(const QStringList &arguments)
+{
+    const Run run = runCli(arguments + QStringList{QStringLiteral("--format"), QStringLiteral("json")});
+    if (run.exitCode != 0)
+        qWarning("stderr: %s", qPrintable(run.err));
+    QJsonParseError error;
+    const QJsonDocument document = QJsonDocument::fromJson(run.out, &error);
+    if (error.error != QJsonParseError::NoError)
+        qWarning("not JSON: %s", run.out.constData());
+    return document.object();
+}
+
+// The paper's move (Table IV initial and final angles); joint 5 is Table VII's -101 -> 0.5.
+const QStringList kPaperMove = {QStringLiteral("--from"), QStringLiteral("-12.5,120,0.5,0.5,-101"),
+                                QStringLiteral("--to"), QStringLiteral("0.5,76,-69,-6,0.5"),
+                                QStringLiteral("--duration"), QStringLiteral("6")};
+
+double at(const QJsonValue &array, int index)
+{
+    return array.toArray().at(index).toDouble();
+}
+
+} // namespace
+
+class TestCli : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void versionAndHelp()
+    {
+        const Run version = runCli({QStringLiteral("--version")});
+        QCOMPARE(version.exitCode, 0);
+        QVERIFY(version.out.startsWith("spoonbot-cli "));
+        const Run help = runCli({QStringLiteral("--help")});
+        QCOMPARE(help.exitCode, 0);
+        for (const char *command : {"fk", "ik", "plan", "coeffs", "compare"})
+            QVERIFY2(help.out.contains(command), command);
+    }
+
+    void fkOfTableTwoInitialAngles()
+    {
+        // DH product of Table II's initial angles (pi, pi/2, 0, 0, -pi/2): the paper's eq. (10)
+        // misprints the position as (-130, 0, -320).
+        const QJsonObject fk = runJson({QStringLiteral("fk"), QStringLiteral("--joints"), QStringLiteral("180,90,0,0,-90")});
+        QVERIFY(qAbs(at(fk[QStringLiteral("position_mm")], 0) - -80.0) < 1e-9);
+        QVERIFY(qAbs(at(fk[QStringLiteral("position_mm")], 1)) < 1e-9);
+        QVERIFY(qAbs(at(fk[QStringLiteral("position_mm")], 2) - -310.0) < 1e-9);
+        const QJsonArray rotation = fk[QStringLiteral("rotation")].toArray();
+        QCOMPARE(rotation.size(), 3);
+        for (const QJsonValue &row : rotation)
+            QCOMPARE(row.toArray().size(), 3);
+        QVERIFY(fk[QStringLiteral("pitch_deg")].isDouble());
+    }
+
+    void ikRoundTripsThroughFk()
+    {
+        const QString joints = QStringLiteral("10,100,-40,-20,-30");
+        const QJsonObject fk = runJson({QStringLiteral("fk"), QStringLiteral("--joints"), joints});
+        const QJsonArray p = fk[QStringLiteral("position_mm")].toArray();
+        const QString position = QStringLiteral("%1,%2,%3").arg(p[0].toDouble(), 0, 'g', 17).arg(p[1].toDouble(), 0, 'g', 17).arg(p[2].toDouble(), 0, 'g', 17);
+        const QString pitch = QString::number(fk[QStringLiteral("pitch_deg")].toDouble(), 'g', 17);
+        const QJsonObject ik = runJson({QStringLiteral("ik"), QStringLiteral("--position"), position,
+                                        QStringLiteral("--pitch"), pitch, QStringLiteral("--seed"), joints});
+        QVERIFY(ik[QStringLiteral("residual_mm")].toDouble() < 1e-6);
+        QStringList solved;
+        for (const QJsonValue &value : ik[QStringLiteral("joints_deg")].toArray())
+            solved << QString::number(value.toDouble(), 'g', 17);
+        QCOMPARE(solved.size(), 5);
+        const QJsonObject back = runJson({QStringLiteral("fk"), QStringLiteral("--joints"), solved.join(QLatin1Char(','))});
+        for (int i = 0; i < 3; ++i)
+            QVERIFY(qAbs(at(back[QStringLiteral("position_mm")], i) - p[i].toDouble()) < 1e-6);
+    }
+
+    void planReproducesTableSeven_data()
+    {
+        QTest::addColumn<QString>("profile");
+        QTest::addColumn<double>("vMiddle");
+        QTest::addColumn<double>("vEnd");
+        QTest::addColumn<double>("aStart");
+        QTest::addColumn<double>("peakV");
+        // Joint 5: delta = 101.5 deg in 6 s (paper Table VII, exact closed forms).
+        QTest::newRow("parabolic") << "parabolic" << 101.5 / 6.0 << 2 * 101.5 / 6.0 << 2 * 101.5 / 36.0 << 2 * 101.5 / 6.0;
+        QTest::newRow("cubic") << "cubic" << 1.5 * 101.5 / 6.0 << 0.0 << 6 * 101.5 / 36.0 << 1.5 * 101.5 / 6.0;
+        QTest::newRow("septic") << "septic" << 2.1875 * 101.5 / 6.0 << 0.0 << 0.0 << 2.1875 * 101.5 / 6.0;
+        QTest::newRow("nonic") << "nonic" << 315.0 / 128.0 * 101.5 / 6.0 << 0.0 << 0.0 << 315.0 / 128.0 * 101.5 / 6.0;
+    }
+
+    void planReproducesTableSeven()
+    {
+        QFETCH(QString, profile);
+        QFETCH(double, vMiddle);
+        QFETCH(double, vEnd);
+        QFETCH(double, aStart);
+        QFETCH(double, peakV);
+        const QJsonObject plan = runJson(QStringList{QStringLiteral("plan"), QStringLiteral("--profile"), profile,
+                                                     QStringLiteral("--at"), QStringLiteral("0,3,6")} + kPaperMove);
+        QCOMPARE(plan[QStringLiteral("profile")].toString(), profile);
+        QCOMPARE(plan[QStringLiteral("duration_s")].toDouble(), 6.0);
+        const QJsonArray samples = plan[QStringLiteral("samples")].toArray();
+        QCOMPARE(samples.size(), 3);
+        QVERIFY(qAbs(at(samples[0][QStringLiteral("q")], 4) - -101.0) < 1e-9);
+        QVERIFY(qAbs(at(samples[2][QStringLiteral("q")], 4) - 0.5) < 1e-9);
+        QVERIFY(qAbs(at(samples[0][QStringLiteral("v")], 4)) < 1e-9);
+        QVERIFY(qAbs(at(samples[1][QStringLiteral("v")], 4) - vMiddle) < 1e-9);
+        QVERIFY(qAbs(at(samples[2][QStringLiteral("v")], 4) - vEnd) < 1e-9);
+        QVERIFY(qAbs(at(samples[0][QStringLiteral("a")], 4) - aStart) < 1e-9);
+        const QJsonObject metrics = plan[QStringLiteral("metrics")].toObject();
+        QVERIFY(qAbs(at(metrics[QStringLiteral("peak_velocity")], 4) - peakV) < 1e-6);
+        QCOMPARE(metrics[QStringLiteral("peak_acceleration")].toArray().size(), 5);
+        QCOMPARE(metrics[QStringLiteral("peak_jerk")].toArray().size(), 5);
+    }
+
+    void planCsvHasHeaderAndRows()
+    {
+        const Run run = runCli(QStringList{QStringLiteral("plan"), QStringLiteral("--profile"), QStringLiteral("quintic"),
+                                           QStringLiteral("--rate"), QStringLiteral("10"), QStringLiteral("--format"),
+                                           QStringLiteral("csv")} + kPaperMove);
+        QCOMPARE(run.exitCode, 0);
+        const QList<QByteArray> lines = run.out.trimmed().split('\n');
+        QCOMPARE(lines.first(), QByteArray("t,q1,q2,q3,q4,q5,v1,v2,v3,v4,v5,a1,a2,a3,a4,a5,j1,j2,j3,j4,j5"));
+        QCOMPARE(lines.size(), 1 + 61); // 0, 0.1, ..., 6.0
+        QCOMPARE(lines.last().split(',').size(), 21);
+        QCOMPARE(lines.last().split(',').first().toDouble(), 6.0);
+    }
+
+    void planFromLimitsTouchesTheBindingLimit()
+    {
+        const QJsonObject plan = runJson({QStringLiteral("plan"), QStringLiteral("--profile"), QStringLiteral("septic"),
+                                          QStringLiteral("--from"), QStringLiteral("0,90,0,0,0"), QStringLiteral("--to"),
+                                          QStringLiteral("0,90,0,0,40"), QStringLiteral("--vmax"), QStringLiteral("100,100,100,100,30"),
+                                          QStringLiteral("--amax"), QStringLiteral("1000,1000,1000,1000,1000"),
+                                          QStringLiteral("--jmax"), QStringLiteral("1e5,1e5,1e5,1e5,1e5"), QStringLiteral("--rate"), QStringLiteral("5")});
+        // Velocity binds: T = 2.1875 * 40 / 30 s.
+        QVERIFY(qAbs(plan[QStringLiteral("duration_s")].toDouble() - 2.1875 * 40.0 / 30.0) < 1e-6);
+        QVERIFY(qAbs(at(plan[QStringLiteral("metrics")][QStringLiteral("peak_velocity")], 4) - 30.0) < 1e-6);
+    }
+
+    void coeffsMatchTableFour()
+    {
+        const QJsonObject coeffs = runJson(QStringList{QStringLiteral("coeffs"), QStringLiteral("--profile"), QStringLiteral("septic")} + kPaperMove);
+        const QJsonArray joint5 = coeffs[QStringLiteral("joints")].toArray().at(4)[QStringLiteral("coefficients")].toArray();
+        QCOMPARE(joint5.size(), 8);
+        const double d = 101.5;
+        const double expected[] = {-101, 0, 0, 0, 35 * d / 1296.0, -84 * d / 7776.0, 70 * d / 46656.0, -20 * d / 279936.0};
+        for (int k = 0; k < 8; ++k)
+            QVERIFY2(qAbs(joint5[k].toDouble() - expected[k]) < 1e-9 * (1 + qAbs(expected[k])), qPrintable(QString::number(k)));
+        // The paper prints e = 2.72, f = -1.09, g = 0.15, h = -0.0072.
+        QCOMPARE(qRound(joint5[4].toDouble() * 100), 274);
+    }
+
+    void compareListsEveryProfileAndJoint()
+    {
+        const QJsonObject compare = runJson(QStringList{QStringLiteral("compare"), QStringLiteral("--profiles"),
+                                                        QStringLiteral("parabolic,cubic,septic,nonic")} + kPaperMove);
+        const QJsonArray profiles = compare[QStringLiteral("profiles")].toArray();
+        QCOMPARE(profiles.size(), 4);
+        const QJsonObject cubic5 = profiles[1][QStringLiteral("joints")].toArray().at(4).toObject();
+        QVERIFY(qAbs(cubic5[QStringLiteral("acceleration")][QStringLiteral("start")].toDouble() - 16.9166667) < 1e-6);
+        QVERIFY(qAbs(cubic5[QStringLiteral("acceleration")][QStringLiteral("end")].toDouble() + 16.9166667) < 1e-6);
+        const QJsonObject septic5 = profiles[2][QStringLiteral("joints")].toArray().at(4).toObject();
+        QVERIFY(qAbs(septic5[QStringLiteral("velocity")][QStringLiteral("peak")].toDouble() - 37.0052083) < 1e-6);
+        QVERIFY(qAbs(septic5[QStringLiteral("velocity")][QStringLiteral("peak_t")].toDouble() - 3.0) < 1e-6);
+
+        const Run text = runCli(QStringList{QStringLiteral("compare")} + kPaperMove);
+        QCOMPARE(text.exitCode, 0);
+        QVERIFY(text.out.contains("septic"));
+        QVERIFY(text.out.contains("37.005"));
+    }
+
+    void badInputExitsTwoAndNamesTheField_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("no command") << QStringList{} << "Usage";
+        QTest::newRow("unknown command") << QStringList{QStringLiteral("fly")} << "unknown command 'fly'";
+        QTest::newRow("three joints") << QStringList{QStringLiteral("fk"), QStringLiteral("--joints"), QStringLiteral("1,2,3")} << "--joints has 3 values";
+        QTest::newRow("not a number") << QStringList{QStringLiteral("fk"), QStringLiteral("--joints"), QStringLiteral("1,2,x,4,5")} << "--joints item 3 is 'x'";
+        QTest::newRow("format") << QStringList{QStringLiteral("fk"), QStringLiteral("--joints"), QStringLiteral("0,90,0,0,0"), QStringLiteral("--format"), QStringLiteral("xml")} << "--format is 'xml'";
+        QTest::newRow("unreachable") << QStringList{QStringLiteral("ik"), QStringLiteral("--position"), QStringLiteral("900,0,0")} << "out_of_reach";
+        QTest::newRow("profile") << (QStringList{QStringLiteral("plan"), QStringLiteral("--profile"), QStringLiteral("bogus")} + kPaperMove) << "bogus";
+        QTest::newRow("duration") << QStringList{QStringLiteral("plan"), QStringLiteral("--from"), QStringLiteral("0,90,0,0,0"), QStringLiteral("--to"), QStringLiteral("0,90,0,0,10"), QStringLiteral("--duration"), QStringLiteral("-1")} << "duration";
+        QTest::newRow("missing goal") << QStringList{QStringLiteral("plan"), QStringLiteral("--from"), QStringLiteral("0,90,0,0,0")} << "--to is required";
+        QTest::newRow("robot file") << QStringList{QStringLiteral("fk"), QStringLiteral("--joints"), QStringLiteral("0,90,0,0,0"), QStringLiteral("--robot"), QStringLiteral("/nonexistent/robot.json")} << "/nonexistent/robot.json";
+    }
+
+    void badInputExitsTwoAndNamesTheField()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, message);
+        const Run run = runCli(arguments);
+        QCOMPARE(run.exitCode, 2);
+        QVERIFY2(run.err.contains(message) || QString::fromUtf8(run.out).contains(message), qPrintable(run.err));
+    }
+};
+
+SPOONBOT_TEST_MAIN_CORE(TestCli)
+#include "tst_cli.moc"
