@@ -18,3 +18,12 @@ foreach(suite tst_hillink tst_hilmotion tst_hilsafety)
     spoonbot_add_qtest(NAME ${suite} SOURCES ${suite}.cpp
                        LIBS spoonbot_hilsession spoonbot_firmware_logic LABELS hil)
 endforeach()
+
+# The robot link (core/link) end to end over the emulator's pty.
+spoonbot_add_qtest(NAME tst_link_hil
+                   SOURCES tst_link_hil.cpp ${PROJECT_SOURCE_DIR}/tests/core/link/faultytransport.cpp
+                   LIBS spoonbot_link LABELS hil)
+target_compile_definitions(tst_link_hil PRIVATE
+    SPOONBOT_SIM_PATH="$<TARGET_FILE:spoonbot-sim>"
+    SPOONBOT_FIRMWARE_ELF="${firmware_elf}")
+add_dependencies(tst_link_hil firmware spoonbot-sim)
