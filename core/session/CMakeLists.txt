@@ -1,0 +1,13 @@
+# The application's session logic: the current user's profiles on disk and one feeding
+# session on the robot link. Qt Core, no widgets.
+add_library(spoonbot_session STATIC
+    caregiverphase.cpp caregiverphase.h
+    feedingsession.cpp feedingsession.h
+    profilejson.cpp profilejson.h
+    profilestore.cpp profilestore.h
+    userprofile.cpp userprofile.h
+)
+add_library(spoonbot::session ALIAS spoonbot_session)
+target_link_libraries(spoonbot_session PUBLIC spoonbot_cycle spoonbot_link spoonbot_trajectory Qt6::Core)
+spoonbot_set_warnings(spoonbot_session)
+target_link_libraries(spoonbot_core INTERFACE spoonbot_session)

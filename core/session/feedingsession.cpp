@@ -1,0 +1,324 @@
+#include "session/feedingsession.h"
+
+#include "trajectory/planner.h"
+
+#include <algorithm>
+
+namespace spoonbot::session {
+
+namespace {
+
+ExecutablePlan toExecutable(const JointPlan &plan)
+{
+    auto shared = std::make_shared<const JointPlan>(plan);
+    return ExecutablePlan{plan.durationS(), [shared](double tS) { return shared->at(tS); },
+                          [shared](double tS) { return shared->phaseAt(tS); }};
+}
+
+} // namespace
+
+FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, QObject *parent)
+    : QObject(parent)
+    , m_link(link)
+    , m_model(model)
+    , m_planner(std::make_unique<FeedingCyclePlanner>(model))
+{
+    connect(&m_link, &link::RobotLink::stateChanged, this, &FeedingSession::updateState);
+    connect(&m_link, &link::RobotLink::progress, this, &FeedingSession::onProgress);
+    connect(&m_link, &link::RobotLink::finished, this, &FeedingSession::onFinished);
+    connect(&m_link, &link::RobotLink::stopped, this, &FeedingSession::onStopped);
+    connect(&m_link, &link::RobotLink::errorOccurred, this,
+            [this](const link::LinkError &error) { m_faultReason = error.message; });
+    connect(&m_link, &link::RobotLink::disconnected, this, [this](const QString &reason) {
+        m_faultReason = reason;
+        m_activity = Activity::None;
+        m_waitingForDone = false;
+        m_afterContinue.reset();
+        m_heldDeg.reset();
+        m_queuedTargetDeg.reset();
+        updateState();
+    });
+    updateState();
+}
+
+void FeedingSession::setModel(const RobotModel &model)
+{
+    m_model = model;
+    m_planner = std::make_unique<FeedingCyclePlanner>(model);
+}
+
+void FeedingSession::setProfile(const std::optional<UserProfile> &profile)
+{
+    m_profile = profile;
+    emit stateChanged(m_state); // Feed's availability depends on the profile
+}
+
+QString FeedingSession::feedBlockedReason(int bowl) const
+{
+    switch (m_state) {
+    case SessionState::Stopped: return tr("Stopped. Press Clear stop when it is safe.");
+    case SessionState::Fault: return tr("Robot fault: %1. Press Clear stop to try again.").arg(m_faultReason);
+    case SessionState::NotConnected: return tr("The robot is not connected. Choose it on the Settings screen.");
+    case SessionState::Connecting: return tr("Connecting to the robot…");
+    case SessionState::Moving:
+    case SessionState::Paused: return tr("The arm is busy with a movement.");
+    case SessionState::WaitingForDone: return tr("Press Done first: the spoon is at the mouth.");
+    case SessionState::Ready: break;
+    }
+    if (!m_profile)
+        return tr("Choose or create a user profile on the Teach screen.");
+    QStringList missing;
+    if (!m_profile->homeDeg)
+        missing << tr("home");
+    if (!m_profile->bowlTaught(bowl))
+        missing << tr("bowl %1").arg(bowl + 1);
+    if (!m_profile->mouthDeg)
+        missing << tr("mouth");
+    if (!missing.isEmpty())
+        return tr("Not taught yet: %1. Teach it on the Teach screen.").arg(missing.join(tr(", ")));
+    return {};
+}
+
+JointVector FeedingSession::holdingDeg() const
+{
+    if (m_heldDeg)
+        return *m_heldDeg;
+    const link::Telemetry &t = m_link.lastTelemetry();
+    // An unpowered arm rests where its servos were left; the model's home is the best guess,
+    // and the firmware takes the first setpoint as it is.
+    return t.servosPowered ? t.commandedDeg : m_model.homeDeg;
+}
+
+Result<Trajectory> FeedingSession::gentleMove(const JointVector &fromDeg, const JointVector &toDeg) const
+{
+    TrajectoryInput in;
+    in.startDeg = fromDeg;
+    in.goalDeg = toDeg;
+    in.profile = ProfileSpec{ProfileKind::Polynomial, 5};
+    in.limits = m_model.limits;
+    for (JointLimits &l : in.limits) {
+        l.maxVelocityDegS *= kTeachSpeedFraction;
+        l.maxAccelDegS2 *= kTeachSpeedFraction;
+        l.maxJerkDegS3 *= kTeachSpeedFraction;
+    }
+    return planTrajectory(in);
+}
+
+Status FeedingSession::feed(int bowl)
+{
+    if (const QString reason = feedBlockedReason(bowl); !reason.isEmpty())
+        return Error{ErrorCode::Infeasible, reason.toStdString()};
+    Result<CycleRequest> request = toCycleRequest(*m_profile, bowl);
+    if (!request)
+        return request.error();
+    Result<FeedingPlan> cycle = m_planner->plan(request->poses, request->parameters);
+    if (!cycle)
+        return cycle.error();
+
+    JointPlan whole;
+    const JointVector startDeg = holdingDeg();
+    const JointVector homeDeg = *m_profile->homeDeg;
+    if ((startDeg - homeDeg).cwiseAbs().maxCoeff() > kAtPoseToleranceDeg) {
+        Result<Trajectory> toHome = gentleMove(startDeg, homeDeg);
+        if (!toHome)
+            return toHome.error();
+        whole.append("to_home", std::move(toHome).value());
+    }
+    whole.append(cycle->plan);
+    m_afterContinue = cycle->afterContinue;
+    m_cycleOffsetS = 0.0;
+    m_cycleTotalS = whole.durationS() + (m_afterContinue ? m_afterContinue->durationS() : 0.0);
+    if (Status s = run(whole, Activity::Feeding); !s) {
+        m_afterContinue.reset();
+        return s;
+    }
+    m_cyclePlan = std::move(whole);
+    m_progress = 0.0;
+    emit progressChanged(m_progress);
+    setPhase(CaregiverPhase::ToBowl);
+    return Done{};
+}
+
+Status FeedingSession::run(const JointPlan &plan, Activity activity)
+{
+    if (Status s = m_link.execute(toExecutable(plan)); !s)
+        return s;
+    m_activity = activity;
+    m_planEndDeg = plan.at(plan.durationS()).q;
+    m_heldDeg.reset();
+    updateState();
+    return Done{};
+}
+
+void FeedingSession::done()
+{
+    if (m_state != SessionState::WaitingForDone || !m_afterContinue)
+        return;
+    const JointPlan retreat = *m_afterContinue;
+    m_cycleOffsetS = m_cycleTotalS - retreat.durationS();
+    m_waitingForDone = false;
+    if (Status s = run(retreat, Activity::Returning); !s) {
+        m_waitingForDone = true;
+        m_faultReason = QString::fromStdString(s.error().message);
+        updateState();
+        return;
+    }
+    m_afterContinue.reset();
+    setPhase(CaregiverPhase::Returning);
+}
+
+void FeedingSession::pause() { m_link.pause(); }
+
+void FeedingSession::resume() { m_link.resume(); }
+
+void FeedingSession::stop()
+{
+    m_stopLatched = true;
+    m_activity = Activity::None;
+    m_waitingForDone = false;
+    m_afterContinue.reset();
+    m_queuedTargetDeg.reset();
+    m_heldDeg.reset();
+    m_link.stop();
+    updateState();
+}
+
+void FeedingSession::clearStop()
+{
+    m_stopLatched = false;
+    m_link.clearFault();
+    setPhase(CaregiverPhase::None);
+    updateState();
+}
+
+Status FeedingSession::moveTo(const JointVector &targetDeg)
+{
+    for (int j = 0; j < kJointCount; ++j) {
+        const JointLimits &l = m_model.limits[static_cast<std::size_t>(j)];
+        if (!(targetDeg[j] >= l.minDeg && targetDeg[j] <= l.maxDeg)) {
+            return Error{ErrorCode::JointLimit,
+                         "joint " + std::to_string(j + 1) + " target is " + std::to_string(targetDeg[j])
+                             + " deg; its range is " + std::to_string(l.minDeg) + " to " + std::to_string(l.maxDeg)
+                             + " deg",
+                         j};
+        }
+    }
+    if (m_activity == Activity::Teaching) {
+        m_queuedTargetDeg = targetDeg;
+        return Done{};
+    }
+    if (m_state != SessionState::Ready)
+        return Error{ErrorCode::Infeasible, feedBlockedReason(0).toStdString()};
+    Result<Trajectory> move = gentleMove(holdingDeg(), targetDeg);
+    if (!move)
+        return move.error();
+    JointPlan plan;
+    plan.append("move", std::move(move).value());
+    return run(plan, Activity::Teaching);
+}
+
+void FeedingSession::onProgress(double executedS, double /*durationS*/, const QString &phase)
+{
+    if (m_activity != Activity::Feeding && m_activity != Activity::Returning)
+        return;
+    if (m_cycleTotalS > 0.0) {
+        m_progress = std::clamp((m_cycleOffsetS + executedS) / m_cycleTotalS, 0.0, 1.0);
+        emit progressChanged(m_progress);
+    }
+    if (const CaregiverPhase p = caregiverPhaseOf(phase.toStdString()); p != CaregiverPhase::None)
+        setPhase(p);
+}
+
+void FeedingSession::onFinished()
+{
+    m_heldDeg = m_planEndDeg;
+    const Activity finished = m_activity;
+    m_activity = Activity::None;
+    if (finished == Activity::Feeding && m_afterContinue) {
+        m_waitingForDone = true;
+        setPhase(CaregiverPhase::Waiting);
+        updateState();
+    } else if (finished == Activity::Feeding || finished == Activity::Returning) {
+        endCycle();
+    } else if (finished == Activity::Teaching) {
+        updateState();
+        if (m_queuedTargetDeg) {
+            const JointVector next = *m_queuedTargetDeg;
+            m_queuedTargetDeg.reset();
+            if (Status s = moveTo(next); !s)
+                m_faultReason = QString::fromStdString(s.error().message);
+        } else {
+            emit moveFinished();
+        }
+    }
+}
+
+void FeedingSession::endCycle()
+{
+    m_progress = 1.0;
+    emit progressChanged(m_progress);
+    setPhase(CaregiverPhase::Done);
+    updateState();
+    emit cycleFinished();
+}
+
+void FeedingSession::onStopped()
+{
+    // A STOP from anywhere (this session, the firmware) latches here too.
+    m_stopLatched = true;
+    m_activity = Activity::None;
+    m_waitingForDone = false;
+    m_afterContinue.reset();
+    m_queuedTargetDeg.reset();
+    m_heldDeg.reset();
+    updateState();
+}
+
+void FeedingSession::setPhase(CaregiverPhase phase)
+{
+    if (phase == m_phase)
+        return;
+    m_phase = phase;
+    emit phaseChanged(phase);
+}
+
+void FeedingSession::updateState()
+{
+    SessionState next = SessionState::Ready;
+    switch (m_link.state()) {
+    case link::LinkState::Disconnected: next = SessionState::NotConnected; break;
+    case link::LinkState::Connecting: next = SessionState::Connecting; break;
+    case link::LinkState::Starting:
+    case link::LinkState::Running: next = SessionState::Moving; break;
+    case link::LinkState::Paused: next = SessionState::Paused; break;
+    case link::LinkState::Stopped: next = SessionState::Stopped; break;
+    case link::LinkState::Faulted: next = SessionState::Fault; break;
+    case link::LinkState::Ready:
+        next = m_waitingForDone ? SessionState::WaitingForDone
+                                : (m_activity == Activity::None ? SessionState::Ready : SessionState::Moving);
+        break;
+    }
+    if (m_stopLatched)
+        next = SessionState::Stopped;
+    if (next == m_state)
+        return;
+    m_state = next;
+    emit stateChanged(m_state);
+}
+
+QString displayName(SessionState state)
+{
+    switch (state) {
+    case SessionState::NotConnected: return FeedingSession::tr("Not connected");
+    case SessionState::Connecting: return FeedingSession::tr("Connecting");
+    case SessionState::Ready: return FeedingSession::tr("Ready");
+    case SessionState::Moving: return FeedingSession::tr("Moving");
+    case SessionState::Paused: return FeedingSession::tr("Paused");
+    case SessionState::WaitingForDone: return FeedingSession::tr("Waiting for Done");
+    case SessionState::Stopped: return FeedingSession::tr("Stopped");
+    case SessionState::Fault: return FeedingSession::tr("Fault");
+    }
+    return {};
+}
+
+} // namespace spoonbot::session

@@ -1,0 +1,121 @@
+#pragma once
+// One feeding session on the robot link: plans a whole cycle from the current user's taught
+// poses and runs it, reports the caregiver's phase and progress, waits at the mouth for
+// Done when the dwell is 0, moves the arm gently for teaching, and latches STOP until the
+// caregiver clears it. Widget-free; the screens only call it and listen.
+
+#include "common/error.h"
+#include "cycle/feedingcycle.h"
+#include "link/robotlink.h"
+#include "robot/robotmodel.h"
+#include "session/caregiverphase.h"
+#include "session/userprofile.h"
+
+#include <QObject>
+#include <QString>
+
+#include <memory>
+#include <optional>
+
+namespace spoonbot::session {
+
+enum class SessionState {
+    NotConnected,
+    Connecting,
+    Ready,          //!< connected, idle, nothing latched
+    Moving,         //!< a cycle or a teach move runs
+    Paused,
+    WaitingForDone, //!< at the mouth; done() retracts
+    Stopped,        //!< STOP latched; clearStop() first
+    Fault,          //!< the firmware or the link failed; faultReason() says why
+};
+
+//! Fraction of every joint's rate limits used by teach moves (gentle).
+inline constexpr double kTeachSpeedFraction = 0.25;
+//! Closer than this to a pose the arm counts as there [deg] (below the link's start check).
+inline constexpr double kAtPoseToleranceDeg = 0.05;
+
+class FeedingSession : public QObject
+{
+    Q_OBJECT
+
+public:
+    FeedingSession(link::RobotLink &link, const RobotModel &model, QObject *parent = nullptr);
+
+    void setModel(const RobotModel &model);
+    //! The current user; empty = none chosen.
+    void setProfile(const std::optional<UserProfile> &profile);
+    const std::optional<UserProfile> &profile() const { return m_profile; }
+
+    //! Empty when Feed can run for `bowl` (0-based); otherwise why not, in plain words.
+    QString feedBlockedReason(int bowl) const;
+    //! Plans the cycle to `bowl` (0-based) from where the arm is and starts it.
+    Status feed(int bowl);
+    //! At the mouth with dwell 0: retreat and return home.
+    void done();
+    void pause();
+    void resume();
+    //! Stops at once and latches, whatever the link's state, until clearStop().
+    void stop();
+    void clearStop();
+    //! Moves gently (kTeachSpeedFraction of the limits) to `targetDeg`. While a teach move
+    //! runs, the newest target is queued and follows it.
+    Status moveTo(const JointVector &targetDeg);
+
+    SessionState state() const { return m_state; }
+    bool stopLatched() const { return m_stopLatched; }
+    CaregiverPhase phase() const { return m_phase; }
+    //! [0, 1] of the whole cycle, retreat included.
+    double progress() const { return m_progress; }
+    //! The last link error in words (fault, disconnect, rejected plan).
+    const QString &faultReason() const { return m_faultReason; }
+    //! Where the arm is held [deg]: its commanded pose, or the model's home while unpowered.
+    JointVector holdingDeg() const;
+    //! The joint plan of the running or last cycle (to_home prelude included); may be empty.
+    const JointPlan &cyclePlan() const { return m_cyclePlan; }
+
+signals:
+    void stateChanged(spoonbot::session::SessionState state);
+    void phaseChanged(spoonbot::session::CaregiverPhase phase);
+    void progressChanged(double fraction);
+    //! The arm is back home after a whole cycle.
+    void cycleFinished();
+    //! A teach move reached its target (none queued after it).
+    void moveFinished();
+
+private:
+    enum class Activity { None, Feeding, Returning, Teaching };
+
+    Result<Trajectory> gentleMove(const JointVector &fromDeg, const JointVector &toDeg) const;
+    Status run(const JointPlan &plan, Activity activity);
+    void onProgress(double executedS, double durationS, const QString &phase);
+    void onFinished();
+    void onStopped();
+    void endCycle();
+    void setPhase(CaregiverPhase phase);
+    void updateState();
+
+    link::RobotLink &m_link;
+    RobotModel m_model;
+    std::unique_ptr<FeedingCyclePlanner> m_planner;
+    std::optional<UserProfile> m_profile;
+    SessionState m_state = SessionState::NotConnected;
+    Activity m_activity = Activity::None;
+    bool m_stopLatched = false;
+    bool m_waitingForDone = false;
+    CaregiverPhase m_phase = CaregiverPhase::None;
+    double m_progress = 0.0;
+    QString m_faultReason;
+    JointPlan m_cyclePlan;
+    std::optional<JointPlan> m_afterContinue;
+    double m_cycleOffsetS = 0.0;  //!< [s] of the cycle before the running plan
+    double m_cycleTotalS = 0.0;   //!< [s] whole cycle
+    std::optional<JointVector> m_planEndDeg;    //!< [deg] where the running plan ends
+    std::optional<JointVector> m_heldDeg;       //!< [deg] where the last finished plan left the arm
+    std::optional<JointVector> m_queuedTargetDeg; //!< [deg] next teach target
+};
+
+//! "Ready", "Moving", "Stopped", ... (translated).
+QString displayName(SessionState state);
+
+} // namespace spoonbot::session

@@ -1,0 +1,53 @@
+#pragma once
+// One person's taught poses and feeding preferences. A pose is empty until it is taught;
+// a cycle needs home, mouth and the chosen bowl.
+
+#include "common/error.h"
+#include "common/types.h"
+#include "cycle/cycleinput.h"
+
+#include <QString>
+
+#include <array>
+#include <optional>
+
+namespace spoonbot::session {
+
+//! Bowls a profile can teach (the caregiver screen shows one button each).
+inline constexpr int kBowlCount = 4;
+
+struct TaughtBowl
+{
+    std::optional<JointVector> aboveDeg; //!< [deg] the spoon above the bowl; empty = not taught
+    double dipDepthMm = 20.0;            //!< [mm] >= 0, straight down into the food
+    double scoopLengthMm = 15.0;         //!< [mm] >= 0, drag along the spoon's heading
+};
+
+struct UserProfile
+{
+    QString name;
+    std::optional<JointVector> homeDeg;  //!< [deg] empty = not taught
+    std::array<TaughtBowl, kBowlCount> bowls{};
+    std::optional<JointVector> mouthDeg; //!< [deg] empty = not taught
+    //! Speed preset, dwell (0 = wait for Done) and the rest; `bowl` is ignored (Feed chooses).
+    CycleParameters parameters = defaultParameters();
+
+    //! Gentle, and waiting at the mouth until the caregiver presses Done.
+    static CycleParameters defaultParameters();
+
+    bool bowlTaught(int bowl) const;
+    //! Home, mouth and at least one bowl are taught.
+    bool canFeed() const;
+};
+
+//! What the cycle planner needs for one press of Feed.
+struct CycleRequest
+{
+    FeedingPoses poses;         //!< holds only the chosen bowl
+    CycleParameters parameters; //!< the profile's; bowl 0 of poses
+};
+
+//! The cycle to `bowl` (0-based); InvalidArgument naming what is not taught yet.
+Result<CycleRequest> toCycleRequest(const UserProfile &profile, int bowl);
+
+} // namespace spoonbot::session

@@ -1,0 +1,3 @@
+spoonbot_add_qtest(NAME tst_profilestore SOURCES tst_profilestore.cpp LIBS spoonbot_session)
+spoonbot_add_qtest(NAME tst_feedingsession SOURCES tst_feedingsession.cpp sessionposes.h
+                   ../link/simbench.h LIBS spoonbot_session)
