@@ -1,8 +1,11 @@
-# Filled by the firmware work.
 # --- Portable controller logic (firmware/logic): a host library, always built ---
 add_subdirectory(logic)
 
 # --- AVR board firmware and its simavr harness (firmware/avr, firmware/sim) ---
+if(NOT SPOONBOT_BUILD_FIRMWARE)
+    message(STATUS "SPOONBOT_BUILD_FIRMWARE is OFF: the AVR firmware and its emulator tests are skipped")
+    return()
+endif()
 find_program(SPOONBOT_AVR_GXX avr-g++)
 find_program(SPOONBOT_AVR_OBJCOPY avr-objcopy)
 find_program(SPOONBOT_AVR_SIZE avr-size)

@@ -28,8 +28,8 @@ Result<proto::JointConfig> toJointConfig(const RobotModel &model, int joint)
     config.direction = static_cast<std::int8_t>(servo.direction);
     config.minPulseUs = roundU16(servo.minPulseUs);
     config.maxPulseUs = roundU16(servo.maxPulseUs);
-    config.minAngleCdeg = toCdeg(std::clamp(limits.minDeg, -kWireAngleLimitDeg, kWireAngleLimitDeg));
-    config.maxAngleCdeg = toCdeg(std::clamp(limits.maxDeg, -kWireAngleLimitDeg, kWireAngleLimitDeg));
+    config.minAngleCdeg = toCdeg(limits.minDeg);
+    config.maxAngleCdeg = toCdeg(limits.maxDeg);
     config.maxVelocityCdegS =
         roundU16(std::min(limits.maxVelocityDegS, kWireVelocityLimitDegS) * kCdegPerDeg);
 

@@ -125,7 +125,7 @@ Code checkJointConfig(const JointConfig &c)
 {
     const uint16_t kPulseFloorUs = 400;
     const uint16_t kPulseCeilingUs = 2600;
-    const int16_t kAngleBoundCdeg = 18000;
+    const int16_t kAngleBoundCdeg = 32000; // ±320 deg: room for joints that turn past 180
     const uint16_t kVelocityFloorCdegS = 50; // one 0.01 deg step per 20 ms period
     const uint16_t kVelocityCeilingCdegS = 60000;
     if (c.minPulseUs < kPulseFloorUs || c.maxPulseUs > kPulseCeilingUs

@@ -247,7 +247,9 @@ private slots:
         QTest::newRow("min pulse 399 us") << 3 << 399 << Code::ConfigPulse;
         QTest::newRow("max pulse 2601 us") << 4 << 2601 << Code::ConfigPulse;
         QTest::newRow("max pulse = min pulse") << 4 << 500 << Code::ConfigPulse;
-        QTest::newRow("min angle -180.01 deg") << 5 << -18001 << Code::ConfigAngle;
+        QTest::newRow("min angle -320.01 deg") << 5 << -32001 << Code::ConfigAngle;
+        QTest::newRow("max angle 185 deg") << 6 << 18500 << Code::Ok;
+        QTest::newRow("max angle 320.01 deg") << 6 << 32001 << Code::ConfigAngle;
         QTest::newRow("max angle below min") << 6 << -9000 << Code::ConfigAngle;
         QTest::newRow("velocity 0.49 deg/s") << 7 << 49 << Code::ConfigVelocity;
         QTest::newRow("velocity 0.5 deg/s") << 7 << 50 << Code::Ok;

@@ -81,7 +81,7 @@ private slots:
         QTest::newRow("cut downward") << 6000 << 500 << -9000 << 380 << true;
         QTest::newRow("461 deg/s servo: 9.22 deg per tick") << 46100 << 0 << 9000 << 922 << true;
         QTest::newRow("slowest 0.5 deg/s: 0.01 deg per tick") << 50 << 0 << 9000 << 1 << true;
-        QTest::newRow("extremes do not overflow") << 60000 << -18000 << 18000 << -16800 << true;
+        QTest::newRow("extremes do not overflow") << 60000 << -32000 << 32000 << -30800 << true;
     }
 
     void safetyStep()
