@@ -11,6 +11,8 @@ qt_add_executable(spoonbot-cli
     cli/cmd_plan.cpp
     cli/cmd_coeffs.cpp
     cli/cmd_compare.cpp
+    cli/cmd_ports.cpp
+    cli/cmd_run.cpp
 )
 set_target_properties(spoonbot-cli PROPERTIES MACOSX_BUNDLE OFF)
 target_compile_definitions(spoonbot-cli PRIVATE SPOONBOT_VERSION="${PROJECT_VERSION}")

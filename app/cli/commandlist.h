@@ -12,5 +12,7 @@ int runIk(const QStringList &arguments);
 int runPlan(const QStringList &arguments);
 int runCoeffs(const QStringList &arguments);
 int runCompare(const QStringList &arguments);
+int runPorts(const QStringList &arguments);
+int runRun(const QStringList &arguments);
 
 } // namespace spoonbot::cli

@@ -12,6 +12,8 @@ const QList<Command> &commands()
         {"plan", "Plan one synchronized move and sample it", runPlan},
         {"coeffs", "Polynomial coefficients of a move, per joint", runCoeffs},
         {"compare", "Compare profiles at 0, T/2, T and their peaks (paper Table VII)", runCompare},
+        {"ports", "Serial ports and the simulated robot spoonbot can connect to", runPorts},
+        {"run", "Execute one move on the robot or 'sim', with progress; Ctrl-C stops", runRun},
     };
     return list;
 }
