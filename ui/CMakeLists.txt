@@ -6,6 +6,15 @@ set(spoonbot_ui_shell_sources
 
 # engineering screen (UI-2): one line per file
 set(spoonbot_ui_engineering_sources
+    engineering/boundaryeditor.cpp engineering/boundaryeditor.h
+    engineering/chartexport.cpp engineering/chartexport.h
+    engineering/compareinputspanel.cpp engineering/compareinputspanel.h
+    engineering/curvecharts.cpp engineering/curvecharts.h
+    engineering/engineeringscreen.cpp engineering/engineeringscreen.h
+    engineering/jointvectoreditor.cpp engineering/jointvectoreditor.h
+    engineering/measuredview.cpp engineering/measuredview.h
+    engineering/metricstable.cpp engineering/metricstable.h
+    engineering/profilepicker.cpp engineering/profilepicker.h
 )
 
 # 3D view (UI-3): one line per file

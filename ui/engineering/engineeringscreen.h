@@ -4,7 +4,9 @@
 // q/v/a/jerk charts and a metrics table, export samples and charts, and after a run compare
 // the measured telemetry with the plan. The planning itself lives in ComparisonModel.
 
+#include "common/error.h"
 #include "compare/measuredsample.h"
+#include "cycle/jointplan.h"
 #include "link/executableplan.h"
 #include "robot/robotmodel.h"
 
@@ -12,6 +14,14 @@
 #include <QString>
 #include <QVector>
 #include <QWidget>
+
+#include <functional>
+#include <optional>
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QTabWidget;
 
 namespace spoonbot {
 
@@ -32,6 +42,15 @@ public:
     ComparisonModel &comparison() { return *m_comparison; }
     const CurveCharts &charts() const { return *m_charts; }
     const MetricsTable &metricsTable() const { return *m_metrics; }
+    const MeasuredView &measuredView() const { return *m_measured; }
+    CompareInputsPanel &inputs() { return *m_inputs; }
+
+    //! The charted samples of every curve as CSV / JSON (curveexport.h); Io on failure.
+    Status exportCsv(const QString &path) const;
+    Status exportJson(const QString &path) const;
+    //! The four charts as one picture.
+    Status exportChartsPng(const QString &path);
+    Status exportChartsSvg(const QString &path);
 
 public slots:
     //! Poses of the active user profile (name → joint angles [deg]) offered as start, goal and via.
@@ -46,11 +65,22 @@ signals:
     void executeRequested(const spoonbot::ExecutablePlan &plan);
 
 private:
+    QWidget *buildActions();
+    void showCurves();
+    void requestExecution();
+    void exportWithDialog(const QString &filter, const std::function<Status(const QString &)> &write);
+    void report(const Status &status, const QString &done);
+
     ComparisonModel *m_comparison = nullptr;
     CompareInputsPanel *m_inputs = nullptr;
     CurveCharts *m_charts = nullptr;
     MetricsTable *m_metrics = nullptr;
     MeasuredView *m_measured = nullptr;
+    QTabWidget *m_tabs = nullptr;
+    QComboBox *m_runCurve = nullptr;
+    QPushButton *m_run = nullptr;
+    QLabel *m_status = nullptr;
+    std::optional<JointPlan> m_executedPlan; //!< what the last executeRequested() carried
 };
 
 } // namespace spoonbot

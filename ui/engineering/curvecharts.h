@@ -1,0 +1,53 @@
+#pragma once
+// Four charts (q, v, a, jerk against time) with one series per curve and shown joint. The
+// series are kept and refilled with replace() on every replan; they are only rebuilt when
+// the set of curves changes.
+
+#include "common/error.h"
+#include "compare/comparisoncurve.h"
+
+#include <QWidget>
+
+#include <array>
+#include <vector>
+
+class QChartView;
+class QLabel;
+class QLineSeries;
+class QValueAxis;
+
+namespace spoonbot {
+
+class CurveCharts : public QWidget
+{
+    Q_OBJECT
+public:
+    explicit CurveCharts(QWidget *parent = nullptr);
+
+    //! Shows `curves` for the joints flagged in `shownJoints` (0-based).
+    void setCurves(const std::vector<ComparisonCurve> &curves, const std::array<bool, kJointCount> &shownJoints);
+
+    //! The visible series of one chart, in curve then joint order.
+    QList<QLineSeries *> visibleSeries(CurveQuantity quantity) const;
+    QChartView *view(CurveQuantity quantity) const { return m_views[static_cast<std::size_t>(quantity)]; }
+    //! What the pointer last hovered: "septic J5: t = 3.00 s, v = 37.00 deg/s".
+    QString hoverText() const;
+
+private:
+    struct Chart
+    {
+        QValueAxis *timeAxis = nullptr;
+        QValueAxis *valueAxis = nullptr;
+        std::vector<QLineSeries *> series; //!< curve * kJointCount + joint
+    };
+
+    void rebuildSeries(const std::vector<ComparisonCurve> &curves);
+    void fitAxes(int quantity);
+
+    std::array<QChartView *, kCurveQuantityCount> m_views{};
+    std::array<Chart, kCurveQuantityCount> m_charts{};
+    QStringList m_labels; //!< curve labels the series were built for
+    QLabel *m_hover = nullptr;
+};
+
+} // namespace spoonbot

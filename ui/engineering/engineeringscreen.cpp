@@ -1,0 +1,194 @@
+#include "engineering/engineeringscreen.h"
+
+#include "compare/comparisonmodel.h"
+#include "compare/curveexport.h"
+#include "engineering/chartexport.h"
+#include "engineering/compareinputspanel.h"
+#include "engineering/curvecharts.h"
+#include "engineering/measuredview.h"
+#include "engineering/metricstable.h"
+
+#include <QComboBox>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+#include <functional>
+
+namespace spoonbot {
+
+EngineeringScreen::EngineeringScreen(const RobotModel &model, QWidget *parent) : QWidget(parent)
+{
+    m_comparison = new ComparisonModel(model, this);
+    m_inputs = new CompareInputsPanel(model, this);
+    m_charts = new CurveCharts(this);
+    m_metrics = new MetricsTable(this);
+    m_measured = new MeasuredView(this);
+
+    auto *scroll = new QScrollArea(this);
+    scroll->setWidget(m_inputs);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setMinimumWidth(m_inputs->sizeHint().width() + 20);
+    scroll->setAccessibleName(tr("Comparison inputs"));
+
+    auto *splitter = new QSplitter(Qt::Vertical, this);
+    splitter->addWidget(m_charts);
+    splitter->addWidget(m_metrics);
+    splitter->setStretchFactor(0, 3);
+    splitter->setStretchFactor(1, 1);
+    auto *compare = new QWidget(this);
+    auto *compareLayout = new QVBoxLayout(compare);
+    compareLayout->setContentsMargins(0, 0, 0, 0);
+    compareLayout->addWidget(buildActions());
+    compareLayout->addWidget(splitter, 1);
+
+    m_tabs = new QTabWidget(this);
+    m_tabs->addTab(compare, tr("Compare profiles"));
+    m_tabs->addTab(m_measured, tr("Measured vs planned"));
+    m_tabs->setAccessibleName(tr("Engineering views"));
+
+    auto *layout = new QHBoxLayout(this);
+    layout->addWidget(scroll);
+    layout->addWidget(m_tabs, 1);
+
+    connect(m_inputs, &CompareInputsPanel::changed, this, [this] { m_comparison->setInput(m_inputs->input()); });
+    connect(m_inputs, &CompareInputsPanel::shownJointsChanged, this, &EngineeringScreen::showCurves);
+    connect(m_inputs->tableVIIButton(), &QPushButton::clicked, this, &EngineeringScreen::applyTableVIIPreset);
+    connect(m_comparison, &ComparisonModel::replanned, this, &EngineeringScreen::showCurves);
+    applyTableVIIPreset();
+}
+
+EngineeringScreen::~EngineeringScreen() = default;
+
+QWidget *EngineeringScreen::buildActions()
+{
+    auto *bar = new QWidget(this);
+    auto *row = new QHBoxLayout(bar);
+    row->setContentsMargins(0, 0, 0, 0);
+    m_runCurve = new QComboBox(bar);
+    m_runCurve->setAccessibleName(tr("Curve to run on the robot"));
+    m_run = new QPushButton(tr("Run on robot"), bar);
+    m_run->setAccessibleName(tr("Run the chosen curve on the robot"));
+    row->addWidget(m_runCurve);
+    row->addWidget(m_run);
+    connect(m_run, &QPushButton::clicked, this, &EngineeringScreen::requestExecution);
+    const struct
+    {
+        QString text;
+        QString filter;
+        std::function<Status(const QString &)> write;
+    } exports[] = {
+        {tr("Export CSV…"), tr("CSV samples (*.csv)"), [this](const QString &p) { return exportCsv(p); }},
+        {tr("Export JSON…"), tr("JSON samples and metrics (*.json)"), [this](const QString &p) { return exportJson(p); }},
+        {tr("Export PNG…"), tr("PNG image (*.png)"), [this](const QString &p) { return exportChartsPng(p); }},
+        {tr("Export SVG…"), tr("SVG drawing (*.svg)"), [this](const QString &p) { return exportChartsSvg(p); }},
+    };
+    for (const auto &e : exports) {
+        auto *button = new QPushButton(e.text, bar);
+        button->setAccessibleName(e.text);
+        row->addWidget(button);
+        connect(button, &QPushButton::clicked, this, [this, e] { exportWithDialog(e.filter, e.write); });
+    }
+    m_status = new QLabel(bar);
+    m_status->setAccessibleName(tr("Engineering status"));
+    row->addWidget(m_status, 1);
+    return bar;
+}
+
+void EngineeringScreen::showCurves()
+{
+    const auto shown = m_inputs->shownJoints();
+    const auto &curves = m_comparison->curves();
+    m_charts->setCurves(curves, shown);
+    m_metrics->setCurves(curves, shown);
+    const QString previous = m_runCurve->currentText();
+    m_runCurve->clear();
+    for (const ComparisonCurve &curve : curves)
+        if (curve.ok())
+            m_runCurve->addItem(curve.label);
+    m_runCurve->setCurrentIndex(std::max(0, m_runCurve->findText(previous)));
+    m_run->setEnabled(m_runCurve->count() > 0);
+    const auto failed = std::count_if(curves.begin(), curves.end(), [](const ComparisonCurve &c) { return !c.ok(); });
+    m_status->setText(failed > 0 ? tr("%1 of %2 curves could not be planned: see the table.").arg(failed).arg(curves.size())
+                                 : tr("Planned %1 curves in %2 ms.").arg(curves.size()).arg(m_comparison->lastReplanMs(), 0, 'f', 1));
+}
+
+void EngineeringScreen::setSavedPoses(const QMap<QString, JointVector> &posesDeg)
+{
+    m_inputs->setSavedPoses(posesDeg);
+}
+
+void EngineeringScreen::setMeasured(const QVector<MeasuredSample> &samples)
+{
+    if (!m_executedPlan) {
+        m_status->setText(tr("Telemetry arrived, but no curve was run from this screen."));
+        return;
+    }
+    m_measured->setData(*m_executedPlan, samples, m_inputs->shownJoints());
+    m_tabs->setCurrentWidget(m_measured);
+}
+
+void EngineeringScreen::applyTableVIIPreset()
+{
+    m_inputs->setInput(tableVIIInput(m_comparison->robot().homeDeg));
+    m_inputs->setShownJoints({false, false, false, false, true});
+    m_comparison->setInput(m_inputs->input());
+    m_comparison->replanNow();
+}
+
+void EngineeringScreen::requestExecution()
+{
+    for (const ComparisonCurve &curve : m_comparison->curves()) {
+        if (!curve.ok() || curve.label != m_runCurve->currentText())
+            continue;
+        m_executedPlan = curve.plan;
+        const JointPlan plan = curve.plan;
+        ExecutablePlan executable;
+        executable.durationS = plan.durationS();
+        executable.at = [plan](double tS) { return plan.at(tS); };
+        executable.phaseAt = [plan](double tS) { return plan.phaseAt(tS); };
+        emit executeRequested(executable);
+        m_status->setText(tr("Asked the robot to run %1 (%2 s).").arg(curve.label).arg(plan.durationS(), 0, 'f', 2));
+        return;
+    }
+}
+
+Status EngineeringScreen::exportCsv(const QString &path) const
+{
+    return writeFileAtomically(path, curvesToCsv(m_comparison->curves()));
+}
+
+Status EngineeringScreen::exportJson(const QString &path) const
+{
+    return writeFileAtomically(path, curvesToJson(m_comparison->curves()));
+}
+
+Status EngineeringScreen::exportChartsPng(const QString &path)
+{
+    return saveWidgetPng(*m_charts, path);
+}
+
+Status EngineeringScreen::exportChartsSvg(const QString &path)
+{
+    return saveWidgetSvg(*m_charts, path, tr("spoonbot profile comparison"));
+}
+
+void EngineeringScreen::exportWithDialog(const QString &filter, const std::function<Status(const QString &)> &write)
+{
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export"), QString(), filter);
+    if (!path.isEmpty())
+        report(write(path), tr("Wrote %1.").arg(path));
+}
+
+void EngineeringScreen::report(const Status &status, const QString &done)
+{
+    m_status->setText(status ? done : QString::fromStdString(status.error().message));
+}
+
+} // namespace spoonbot
