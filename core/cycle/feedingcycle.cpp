@@ -12,7 +12,7 @@ namespace {
 //! Jerk limit of the approach and retreat lines per unit of their acceleration limit [1/s].
 constexpr double kApproachJerkPerAccel = 10.0;
 //! Samples per segment when measuring the tip speed and acceleration of a joint leg.
-constexpr int kTipSamples = 64;
+constexpr int kTipSamples = 24;
 //! Share of g sin(max spill angle) a carrying leg may accelerate the tip with.
 constexpr double kSpillMargin = 0.9;
 

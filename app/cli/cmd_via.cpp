@@ -1,0 +1,86 @@
+// spoonbot-cli via: a multi-segment move through waypoints, stopping at each or smooth through.
+
+#include "commandlist.h"
+#include "jsonout.h"
+#include "options.h"
+#include "planoutput.h"
+#include "robotoption.h"
+
+#include "cycle/viaplanner.h"
+
+namespace spoonbot::cli {
+
+int runVia(const QStringList &arguments)
+{
+    const QStringList formats = {QStringLiteral("json"), QStringLiteral("csv")};
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Plan a move through joint-space waypoints: stop at each (rest-to-rest segments of the profile) "
+        "or smooth through (minimum-jerk quintic spline, v and a continuous)."));
+    parser.addOption({QStringLiteral("profile"), QStringLiteral("Segment profile of stop mode."), QStringLiteral("name"),
+                      QStringLiteral("quintic")});
+    parser.addOption({QStringLiteral("mode"), QStringLiteral("stop|smooth"), QStringLiteral("mode"), QStringLiteral("smooth")});
+    parser.addOption({QStringLiteral("waypoints"), QStringLiteral("Waypoints \"q1,..,q5;q1,..,q5;...\" [deg]."),
+                      QStringLiteral("list")});
+    parser.addOption({QStringLiteral("times"), QStringLiteral("Segment durations T1,T2,... [s]; omitted = from the limits."),
+                      QStringLiteral("list")});
+    parser.addOption({QStringLiteral("rate"), QStringLiteral("Sampling rate [Hz]."), QStringLiteral("Hz"), QStringLiteral("50")});
+    addRobotOption(parser);
+    addFormatOption(parser, formats);
+    if (const auto exit = parseArguments(parser, arguments))
+        return *exit;
+
+    const auto format = formatOption(parser, formats);
+    if (!format)
+        return failInput(format.error());
+    const auto model = robotFromOptions(parser);
+    if (!model)
+        return failInput(model.error());
+    ViaInput in;
+    in.limits = model->limits;
+    const auto profile = parseProfile(parser.value(QStringLiteral("profile")).toStdString());
+    if (!profile)
+        return failInput(profile.error());
+    in.profile = *profile;
+    const auto mode = parseViaMode(parser.value(QStringLiteral("mode")).toStdString());
+    if (!mode)
+        return failInput(mode.error());
+    in.mode = *mode;
+    if (!parser.isSet(QStringLiteral("waypoints")))
+        return failInput(QStringLiteral("--waypoints is required"));
+    const QStringList points = parser.value(QStringLiteral("waypoints")).split(QLatin1Char(';'), Qt::SkipEmptyParts);
+    for (int i = 0; i < points.size(); ++i) {
+        const auto q = parseJointList(points[i], QStringLiteral("waypoints[%1]").arg(i + 1), QStringLiteral("deg"));
+        if (!q)
+            return failInput(q.error());
+        in.waypointsDeg.push_back(*q);
+    }
+    if (parser.isSet(QStringLiteral("times"))) {
+        const auto times = parseNumberList(parser.value(QStringLiteral("times")), QStringLiteral("times"), QStringLiteral("s"));
+        if (!times)
+            return failInput(times.error());
+        in.durationsS = *times;
+    }
+    const auto rate = parseNumber(parser.value(QStringLiteral("rate")), QStringLiteral("rate"), QStringLiteral("Hz"));
+    if (!rate)
+        return failInput(rate.error());
+
+    const Result<JointPlan> plan = planVia(in);
+    if (!plan)
+        return failInput(plan.error());
+    const auto samples = plan->sample(*rate);
+    if (!samples)
+        return failInput(samples.error());
+    if (*format == Format::Csv) {
+        printPlanCsv(*plan, *samples);
+        return kExitOk;
+    }
+    QJsonObject out = planToJson(*plan, *samples);
+    out.insert(QStringLiteral("mode"), QString::fromLatin1(toString(in.mode)));
+    out.insert(QStringLiteral("profile"), QString::fromStdString(toString(in.profile)));
+    out.insert(QStringLiteral("metrics"), metricsToJson(computePlanMetrics(*plan, *model)));
+    printJson(out);
+    return kExitOk;
+}
+
+} // namespace spoonbot::cli

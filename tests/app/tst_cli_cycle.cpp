@@ -1,0 +1,110 @@
+// spoonbot-cli cycle and via, run as a process: JSON values and exit codes.
+
+#include "common/testmain.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QtTest/QTest>
+
+namespace {
+
+struct Run
+{
+    int exitCode = -1;
+    QJsonObject json;
+    QString stderrText;
+};
+
+Run runCli(const QStringList &arguments)
+{
+    QProcess p;
+    p.start(QStringLiteral(SPOONBOT_CLI_PATH), arguments);
+    p.waitForFinished(120000);
+    Run r;
+    r.exitCode = p.exitCode();
+    r.json = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
+    r.stderrText = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+const QString kExample = QStringLiteral(SPOONBOT_SOURCE_DIR "/resources/poses/example-poses.json");
+
+} // namespace
+
+class TestCliCycle : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void cycleReportsPhasesAndMetrics()
+    {
+        const Run r = runCli({"cycle", "--poses", kExample, "--preset", "gentle", "--mode", "smooth", "--rate", "50",
+                              "--format", "json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
+        const QJsonObject metrics = r.json.value("metrics").toObject();
+        QVERIFY(metrics.value("max_spill_angle_deg").toDouble(99) <= 10.0);
+        QVERIFY(metrics.value("max_tilt_deg").toDouble(99) <= 5.0);
+        QVERIFY(metrics.value("max_velocity_jump").toDouble(99) < 1e-6);
+        QVERIFY(metrics.value("max_acceleration_jump").toDouble(99) < 1e-6);
+        QVERIFY(metrics.value("violations").toArray().isEmpty());
+        const QJsonObject durations = metrics.value("phase_durations_s").toObject();
+        QCOMPARE(durations.value("dwell").toDouble(), 2.0);
+        QVERIFY(durations.value("approach").toDouble() > 1.0);
+        double sum = 0.0;
+        for (const QJsonValue &d : durations)
+            sum += d.toDouble();
+        QVERIFY(std::abs(sum - r.json.value("duration_s").toDouble()) < 1e-9);
+
+        const QJsonArray samples = r.json.value("samples").toArray();
+        QVERIFY(samples.size() > 50 * 8);
+        QCOMPARE(samples.first().toObject().value("phase").toString(), QStringLiteral("to_bowl"));
+        QCOMPARE(samples.last().toObject().value("phase").toString(), QStringLiteral("return"));
+        QCOMPARE(samples.first().toObject().value("q").toArray().size(), 5);
+        QVERIFY(!r.json.contains("hold_at_s"));
+    }
+
+    void viaSmoothPassesTheWaypoints()
+    {
+        const Run r = runCli({"via", "--profile", "quintic", "--mode", "smooth", "--waypoints",
+                              "0,90,0,0,-90;30,100,-30,10,-60;0,76,-69,-6,0", "--times", "1.5,2.5", "--rate", "100",
+                              "--format", "json"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
+        QCOMPARE(r.json.value("duration_s").toDouble(), 4.0);
+        const QJsonArray samples = r.json.value("samples").toArray();
+        QCOMPARE(samples.size(), 401);
+        const QJsonObject atVia = samples.at(150).toObject();
+        QCOMPARE(atVia.value("t").toDouble(), 1.5);
+        QCOMPARE(atVia.value("phase").toString(), QStringLiteral("segment_2"));
+        QVERIFY(std::abs(atVia.value("q").toArray().at(0).toDouble() - 30.0) < 1e-9);
+        QVERIFY(std::abs(atVia.value("v").toArray().at(2).toDouble()) > 1.0);
+        QVERIFY(r.json.value("metrics").toObject().value("max_velocity_jump").toDouble(99) < 1e-6);
+    }
+
+    void badInputExitsTwoWithTheReason_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("needle");
+        QTest::newRow("missing poses file") << QStringList{"cycle", "--poses", "/nonexistent.json", "--format", "json"}
+                                            << "cannot read";
+        QTest::newRow("unknown preset") << QStringList{"cycle", "--poses", kExample, "--preset", "turbo"} << "turbo";
+        QTest::newRow("no such bowl") << QStringList{"cycle", "--poses", kExample, "--bowl", "4"} << "bowl 5 does not exist";
+        QTest::newRow("via too fast") << QStringList{"via", "--waypoints", "0,90,0,0,-90;90,90,0,0,-90", "--times", "0.05"}
+                                      << "velocity of joint 1";
+        QTest::newRow("via outside limits") << QStringList{"via", "--waypoints", "0,90,0,0,-90;0,90,100,0,-90"}
+                                            << "waypoint 2 joint 3 is 100 deg";
+        QTest::newRow("via one waypoint") << QStringList{"via", "--waypoints", "0,90,0,0,-90"} << "at least 2";
+    }
+    void badInputExitsTwoWithTheReason()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, needle);
+        const Run r = runCli(arguments);
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.stderrText.contains(needle), qPrintable(r.stderrText));
+    }
+};
+
+SPOONBOT_TEST_MAIN_CORE(TestCliCycle)
+#include "tst_cli_cycle.moc"
