@@ -1,5 +1,6 @@
 # Widget tests (offscreen). UI-2 and UI-3 add their suites in their marked blocks.
 
 # engineering screen (UI-2)
+spoonbot_add_qtest(NAME tst_engineering SOURCES tst_engineering.cpp LIBS spoonbot::ui Qt6::Svg LABELS ui)
 
 # 3D view (UI-3)

@@ -103,7 +103,14 @@ void MetricsTable::markViolation(int row, const LimitViolation &violation)
         cell->setBackground(violationColour());
         cell->setToolTip(cell->toolTip().isEmpty() ? why : cell->toolTip() + QLatin1Char('\n') + why);
     }
-    item(row, LimitsColumn)->setText(tr("broken: %1").arg(QString::fromLatin1(quantityName(violation.quantity))));
+    // One row may break several limits: list each quantity once.
+    QTableWidgetItem *limits = item(row, LimitsColumn);
+    QStringList broken = limits->data(Qt::UserRole).toStringList();
+    const QString name = QString::fromLatin1(quantityName(violation.quantity));
+    if (!broken.contains(name))
+        broken << name;
+    limits->setData(Qt::UserRole, broken);
+    limits->setText(tr("broken: %1").arg(broken.join(QStringLiteral(", "))));
 }
 
 int MetricsTable::rowOf(const QString &label, int joint) const
