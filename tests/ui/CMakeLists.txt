@@ -2,5 +2,8 @@
 
 # engineering screen (UI-2)
 spoonbot_add_qtest(NAME tst_engineering SOURCES tst_engineering.cpp LIBS spoonbot::ui Qt6::Svg LABELS ui)
+if(SPOONBOT_BUILD_BENCHMARKS)
+    spoonbot_add_qtest(NAME tst_bench_engineering SOURCES ../bench/tst_bench_engineering.cpp LIBS spoonbot::ui LABELS bench)
+endif()
 
 # 3D view (UI-3)

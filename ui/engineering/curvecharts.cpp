@@ -55,7 +55,10 @@ CurveCharts::CurveCharts(QWidget *parent) : QWidget(parent)
         const auto quantity = static_cast<CurveQuantity>(k);
         chart->setTitle(axisTitle(quantity));
         chart->setMargins(QMargins(4, 4, 4, 4));
+        // The colours and dashes mean the same on all four charts: one legend is enough
+        // and leaves the others their width.
         chart->legend()->setAlignment(Qt::AlignRight);
+        chart->legend()->setVisible(k == 0);
         m_charts[k].timeAxis = new QValueAxis;
         m_charts[k].timeAxis->setTitleText(tr("time t [s]"));
         m_charts[k].timeAxis->setLabelFormat(QStringLiteral("%.1f"));

@@ -42,6 +42,7 @@ EngineeringScreen::EngineeringScreen(const RobotModel &model, QWidget *parent) :
     splitter->addWidget(m_metrics);
     splitter->setStretchFactor(0, 3);
     splitter->setStretchFactor(1, 1);
+    m_metrics->setMinimumHeight(170); // header and four rows, the Table VII comparison
     auto *compare = new QWidget(this);
     auto *compareLayout = new QVBoxLayout(compare);
     compareLayout->setContentsMargins(0, 0, 0, 0);
