@@ -6,7 +6,6 @@ add_library(spoonbot_trajectory STATIC
     inputvalidation.cpp inputvalidation.h
     jerkshape.cpp jerkshape.h
     metrics.cpp metrics.h
-    numberformat.h
     peaksearch.h
     planner.cpp planner.h
     polynomialbasis.cpp polynomialbasis.h

@@ -1,6 +1,6 @@
 #include "trajectory/durationsearch.h"
 
-#include "trajectory/numberformat.h"
+#include "common/numberformat.h"
 #include "trajectory/peaksearch.h"
 #include "trajectory/planner.h"
 #include "trajectory/trajectory.h"
@@ -66,7 +66,7 @@ Result<double> searchMinimumDurationS(const TrajectoryInput &input)
             static const char *const kNames[] = {"", "velocity", "acceleration", "jerk"};
             const Excess last = firstExcess(input, lo);
             return Error{ErrorCode::Infeasible,
-                         "no duration up to " + formatNumber(kMaxSearchDurationS) + " s keeps the "
+                         "no duration up to " + formatNumber(kMaxSearchDurationS, 6) + " s keeps the "
                              + kNames[last.order] + " of joint " + std::to_string(last.joint + 1)
                              + " within its limit with these boundary conditions",
                          last.joint};

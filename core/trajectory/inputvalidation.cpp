@@ -1,6 +1,6 @@
 #include "trajectory/inputvalidation.h"
 
-#include "trajectory/numberformat.h"
+#include "common/numberformat.h"
 
 #include <array>
 #include <cmath>
@@ -53,7 +53,7 @@ Status checkFinite(const TrajectoryInput &in)
     for (int i = 0; i < kJointCount; ++i) {
         const auto bad = [&](const std::string &what, double value, const char *unit) {
             return fail(ErrorCode::InvalidArgument, i,
-                        what + " of " + jointText(i) + " is " + formatNumber(value) + " " + unit + "; must be finite");
+                        what + " of " + jointText(i) + " is " + formatNumber(value, 6) + " " + unit + "; must be finite");
         };
         if (!std::isfinite(in.startDeg[i]))
             return bad("start position", in.startDeg[i], "deg");
@@ -82,7 +82,7 @@ Status checkFinite(const TrajectoryInput &in)
     }
     if (in.durationS && !std::isfinite(*in.durationS)) {
         return fail(ErrorCode::InvalidArgument, -1,
-                    "duration is " + formatNumber(*in.durationS) + " s; must be finite");
+                    "duration is " + formatNumber(*in.durationS, 6) + " s; must be finite");
     }
     return Done{};
 }
@@ -93,8 +93,8 @@ Status checkLimits(const TrajectoryInput &in)
         const JointLimits &l = in.limits[static_cast<std::size_t>(i)];
         if (!(l.minDeg < l.maxDeg)) {
             return fail(ErrorCode::InvalidArgument, i,
-                        "position limits of " + jointText(i) + " are [" + formatNumber(l.minDeg) + ", "
-                            + formatNumber(l.maxDeg) + "] deg; min must be < max");
+                        "position limits of " + jointText(i) + " are [" + formatNumber(l.minDeg, 6) + ", "
+                            + formatNumber(l.maxDeg, 6) + "] deg; min must be < max");
         }
         for (int m = 1; m <= 3; ++m) {
             const double limit = rateLimit(l, m);
@@ -102,7 +102,7 @@ Status checkLimits(const TrajectoryInput &in)
                 const DerivativeName &d = kDerivatives[static_cast<std::size_t>(m)];
                 return fail(ErrorCode::InvalidArgument, i,
                             std::string("max ") + d.quantity + " of " + jointText(i) + " is "
-                                + formatNumber(limit) + " " + d.unit + "; must be > 0");
+                                + formatNumber(limit, 6) + " " + d.unit + "; must be > 0");
             }
         }
     }
@@ -113,15 +113,15 @@ Status checkPositions(const TrajectoryInput &in)
 {
     for (int i = 0; i < kJointCount; ++i) {
         const JointLimits &l = in.limits[static_cast<std::size_t>(i)];
-        const auto range = [&] { return "[" + formatNumber(l.minDeg) + ", " + formatNumber(l.maxDeg) + "] deg"; };
+        const auto range = [&] { return "[" + formatNumber(l.minDeg, 6) + ", " + formatNumber(l.maxDeg, 6) + "] deg"; };
         if (in.startDeg[i] < l.minDeg || in.startDeg[i] > l.maxDeg) {
             return fail(ErrorCode::JointLimit, i,
-                        "start position of " + jointText(i) + " is " + formatNumber(in.startDeg[i])
+                        "start position of " + jointText(i) + " is " + formatNumber(in.startDeg[i], 6)
                             + " deg; outside the limits " + range());
         }
         if (in.goalDeg[i] < l.minDeg || in.goalDeg[i] > l.maxDeg) {
             return fail(ErrorCode::JointLimit, i,
-                        "goal position of " + jointText(i) + " is " + formatNumber(in.goalDeg[i])
+                        "goal position of " + jointText(i) + " is " + formatNumber(in.goalDeg[i], 6)
                             + " deg; outside the limits " + range());
         }
     }
@@ -138,8 +138,8 @@ Status checkBoundaryRates(const TrajectoryInput &in)
                 if (std::abs(value) > limit) {
                     const char *unit = kDerivatives[static_cast<std::size_t>(m)].unit;
                     return fail(ErrorCode::JointLimit, i,
-                                boundaryName(atStart, m) + " of " + jointText(i) + " is " + formatNumber(value)
-                                    + " " + unit + "; limit is " + formatNumber(limit) + " " + unit);
+                                boundaryName(atStart, m) + " of " + jointText(i) + " is " + formatNumber(value, 6)
+                                    + " " + unit + "; limit is " + formatNumber(limit, 6) + " " + unit);
                 }
             }
         }
@@ -161,7 +161,7 @@ Status checkBoundaryFeasible(const TrajectoryInput &in)
                 if (value == 0.0)
                     continue;
                 const std::string what = boundaryName(atStart, m) + " of " + jointText(i) + " is "
-                    + formatNumber(value) + " " + kDerivatives[static_cast<std::size_t>(m)].unit;
+                    + formatNumber(value, 6) + " " + kDerivatives[static_cast<std::size_t>(m)].unit;
                 if (!polynomial)
                     return fail(ErrorCode::Infeasible, i, toString(p) + " is rest-to-rest only; " + what);
                 const int count = atStart ? startConditionCount(p.order) : endConditionCount(p.order);
@@ -184,7 +184,7 @@ Status validateInput(const TrajectoryInput &in)
         return s;
     if (in.durationS && !(*in.durationS > 0.0)) {
         return fail(ErrorCode::InvalidArgument, -1,
-                    "duration is " + formatNumber(*in.durationS) + " s; must be > 0");
+                    "duration is " + formatNumber(*in.durationS, 6) + " s; must be > 0");
     }
     if (Status s = checkLimits(in); !s)
         return s;

@@ -1,6 +1,6 @@
 #include "trajectory/metrics.h"
 
-#include "trajectory/numberformat.h"
+#include "common/numberformat.h"
 #include "trajectory/peaksearch.h"
 
 #include <cmath>
@@ -92,11 +92,11 @@ std::string LimitViolation::toString() const
     const std::string unit = unitOf(quantity);
     const std::string head = std::string(quantityName(quantity)) + " of joint " + std::to_string(joint + 1);
     if (unbounded) {
-        return head + " is unbounded at t = " + formatNumber(tS)
-            + " s (a lower derivative steps there); limit is " + formatNumber(limit) + " " + unit;
+        return head + " is unbounded at t = " + formatNumber(tS, 6)
+            + " s (a lower derivative steps there); limit is " + formatNumber(limit, 6) + " " + unit;
     }
-    return head + " is " + formatNumber(value) + " " + unit + " at t = " + formatNumber(tS) + " s; limit is "
-        + formatNumber(limit) + " " + unit;
+    return head + " is " + formatNumber(value, 6) + " " + unit + " at t = " + formatNumber(tS, 6) + " s; limit is "
+        + formatNumber(limit, 6) + " " + unit;
 }
 
 TrajectoryMetrics computeMetrics(const Trajectory &tr)

@@ -1,6 +1,6 @@
 #include "trajectory/trajectory.h"
 
-#include "trajectory/numberformat.h"
+#include "common/numberformat.h"
 
 #include <cmath>
 
@@ -100,8 +100,8 @@ Result<std::vector<TimedJointState>> Trajectory::sample(double rateHz) const
     const double count = std::isfinite(rateHz) && rateHz > 0.0 ? std::floor(m_durationS * rateHz) + 2.0 : INFINITY;
     if (!(count <= static_cast<double>(kMaxSamples))) {
         return Error{ErrorCode::InvalidArgument,
-                     "sample rate is " + formatNumber(rateHz) + " Hz; must be > 0 and give at most "
-                         + std::to_string(kMaxSamples) + " samples over " + formatNumber(m_durationS) + " s",
+                     "sample rate is " + formatNumber(rateHz, 6) + " Hz; must be > 0 and give at most "
+                         + std::to_string(kMaxSamples) + " samples over " + formatNumber(m_durationS, 6) + " s",
                      -1};
     }
     std::vector<TimedJointState> samples;
