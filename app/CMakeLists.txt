@@ -13,9 +13,18 @@ qt_add_executable(spoonbot-cli
     cli/cmd_compare.cpp
     cli/cmd_ports.cpp
     cli/cmd_run.cpp
+    cli/cmd_cycle.cpp
+    cli/cmd_via.cpp
+    cli/cmd_flash.cpp
+    cli/planoutput.cpp cli/planoutput.h
 )
 set_target_properties(spoonbot-cli PROPERTIES MACOSX_BUNDLE OFF)
 target_compile_definitions(spoonbot-cli PRIVATE SPOONBOT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(spoonbot-cli PRIVATE spoonbot::core Qt6::Core)
 spoonbot_set_warnings(spoonbot-cli)
 install(TARGETS spoonbot-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# GUI (UI-1): the spoonbot application.
+if(SPOONBOT_BUILD_GUI)
+    add_subdirectory(gui)
+endif()

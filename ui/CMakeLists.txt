@@ -1,7 +1,14 @@
 # spoonbot_ui: the widgets of the application. Logic lives in core (spoonbot_session and
 # below); these files stay thin. UI-2 and UI-3 add their files in their marked blocks.
 set(spoonbot_ui_shell_sources
+    escapestop.cpp escapestop.h
+    mainwindow.cpp mainwindow.h
     stopbar.cpp stopbar.h
+    caregiver/caregiverscreen.cpp caregiver/caregiverscreen.h
+    caregiver/switchinput.cpp caregiver/switchinput.h
+    teach/jogpanel.cpp teach/jogpanel.h
+    teach/teachscreen.cpp teach/teachscreen.h
+    settings/settingsscreen.cpp settings/settingsscreen.h
 )
 
 # engineering screen (UI-2): one line per file
@@ -19,6 +26,13 @@ set(spoonbot_ui_engineering_sources
 
 # 3D view (UI-3): one line per file
 set(spoonbot_ui_view3d_sources
+    view3d/armscene.cpp view3d/armscene.h
+    view3d/armview3d.cpp view3d/armview3d.h
+    view3d/armviewport.cpp view3d/armviewport.h
+    view3d/orbitcamera.cpp view3d/orbitcamera.h
+    view3d/playbackbar.cpp view3d/playbackbar.h
+    view3d/playbackclock.cpp view3d/playbackclock.h
+    view3d/scenerenderer.cpp view3d/scenerenderer.h
 )
 
 add_library(spoonbot_ui STATIC

@@ -1,10 +1,12 @@
 # The application's session logic: the current user's profiles on disk and one feeding
 # session on the robot link. Qt Core, no widgets.
 add_library(spoonbot_session STATIC
+    appcontext.cpp appcontext.h
     caregiverphase.cpp caregiverphase.h
     feedingsession.cpp feedingsession.h
     profilejson.cpp profilejson.h
     profilestore.cpp profilestore.h
+    teachmath.cpp teachmath.h
     userprofile.cpp userprofile.h
 )
 add_library(spoonbot::session ALIAS spoonbot_session)

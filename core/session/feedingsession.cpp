@@ -50,6 +50,7 @@ void FeedingSession::setModel(const RobotModel &model)
 void FeedingSession::setProfile(const std::optional<UserProfile> &profile)
 {
     m_profile = profile;
+    emit profileChanged();
     emit stateChanged(m_state); // Feed's availability depends on the profile
 }
 
@@ -231,8 +232,9 @@ void FeedingSession::onProgress(double executedS, double /*durationS*/, const QS
 
 void FeedingSession::onFinished()
 {
-    m_heldDeg = m_planEndDeg;
     const Activity finished = m_activity;
+    // A plan run by someone else (the engineering screen) ends where this session cannot know.
+    m_heldDeg = finished == Activity::None ? std::nullopt : m_planEndDeg;
     m_activity = Activity::None;
     if (finished == Activity::Feeding && m_afterContinue) {
         m_waitingForDone = true;

@@ -76,6 +76,8 @@ public:
 
 signals:
     void stateChanged(spoonbot::session::SessionState state);
+    //! setProfile() was called (a new user, or the same one edited).
+    void profileChanged();
     void phaseChanged(spoonbot::session::CaregiverPhase phase);
     void progressChanged(double fraction);
     //! The arm is back home after a whole cycle.

@@ -1,0 +1,90 @@
+// spoonbot: the application. Opens on the saved port, else the first Arduino, else the
+// simulated robot. Options: --screenshot DIR (saves a PNG of every screen and quits),
+// --benchmark-startup (prints the time from process start to the window shown, and quits).
+
+#include "mainwindow.h"
+#include "robot/robotconfig.h"
+#include "settings/settingsscreen.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QIcon>
+#include <QTabWidget>
+#include <QTextStream>
+#include <QTimer>
+
+#include <chrono>
+
+namespace {
+
+//! Saves each tab of the window as DIR/<n>-<name>.png; returns the process exit code.
+int saveScreenshots(spoonbot::MainWindow &window, const QString &directory)
+{
+    QDir().mkpath(directory);
+    QTabWidget *tabs = window.tabs();
+    for (int i = 0; i < tabs->count(); ++i) {
+        tabs->setCurrentIndex(i);
+        QCoreApplication::processEvents();
+        const QString name = tabs->tabText(i).toLower().replace(QLatin1Char(' '), QLatin1Char('-'));
+        const QString path = QStringLiteral("%1/%2-%3.png").arg(directory).arg(i + 1).arg(name);
+        if (!window.grab().save(path)) {
+            QTextStream(stderr) << "cannot write " << path << '\n';
+            return 1;
+        }
+    }
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    const auto processStart = std::chrono::steady_clock::now();
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("spoonbot"));
+    QApplication::setOrganizationName(QStringLiteral("spoonbot"));
+    QApplication::setApplicationVersion(QStringLiteral(SPOONBOT_VERSION));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/spoonbot/icons/spoonbot.svg")));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Spoon-feeding robot arm"));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption screenshot(QStringLiteral("screenshot"), QStringLiteral("Save every screen as PNG into DIR and quit."),
+                                        QStringLiteral("DIR"));
+    const QCommandLineOption startup(QStringLiteral("benchmark-startup"),
+                                     QStringLiteral("Print the milliseconds from start to the window shown, and quit."));
+    const QCommandLineOption port(QStringLiteral("port"), QStringLiteral("Robot port (\"sim\" or a device path)."),
+                                  QStringLiteral("NAME"));
+    parser.addOptions({screenshot, startup, port});
+    parser.process(app);
+
+    spoonbot::session::AppContext context;
+    if (QFile::exists(spoonbot::SettingsScreen::robotFilePath())) {
+        if (spoonbot::Status s = context.config().load(spoonbot::SettingsScreen::robotFilePath()); !s)
+            QTextStream(stderr) << "robot configuration not used: " << s.error().message.c_str() << '\n';
+    }
+    spoonbot::MainWindow window(context);
+    window.resize(1280, 800);
+    window.show();
+    context.connectTo(parser.isSet(port) ? parser.value(port) : spoonbot::SettingsScreen::savedPortName());
+
+    if (parser.isSet(startup)) {
+        QCoreApplication::processEvents();
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - processStart).count();
+        QTextStream(stdout) << "startup_to_window_shown_ms " << ms << '\n';
+        return 0;
+    }
+    if (parser.isSet(screenshot)) {
+        // Let the simulated robot connect so the status shows what a user sees.
+        QElapsedTimer waited;
+        waited.start();
+        while (context.link().state() != spoonbot::link::LinkState::Ready && waited.elapsed() < 5000)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+        return saveScreenshots(window, parser.value(screenshot));
+    }
+    return app.exec();
+}

@@ -1,0 +1,74 @@
+#pragma once
+// The caregiver's screen (the default): a very large Feed, bowls 1-4 as large buttons,
+// progress by phase, Pause/Continue, Done at the mouth, speed and dwell in plain words, and
+// keyboard / one-switch / two-switch control. Feed is disabled with the reason in words.
+
+#include "caregiver/switchinput.h"
+#include "session/feedingsession.h"
+
+#include <QWidget>
+
+#include <array>
+
+class QButtonGroup;
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace spoonbot {
+
+class CaregiverScreen : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit CaregiverScreen(session::FeedingSession &session, QWidget *parent = nullptr);
+
+    //! 0-based bowl chosen now.
+    int selectedBowl() const { return m_bowl; }
+    void selectBowl(int bowl);
+
+    QPushButton *feedButton() const { return m_feed; }
+    QPushButton *doneButton() const { return m_done; }
+    QPushButton *pauseButton() const { return m_pause; }
+    QPushButton *bowlButton(int bowl) const { return m_bowls[static_cast<std::size_t>(bowl)]; }
+    QLabel *reasonLabel() const { return m_reason; }
+    QProgressBar *progressBar() const { return m_progress; }
+    SwitchInput &switchInput() { return m_switch; }
+
+signals:
+    //! The caregiver changed the speed or the dwell of the current profile.
+    void profileEdited(const spoonbot::session::UserProfile &profile);
+
+protected:
+    bool eventFilter(QObject *watched, QEvent *event) override;
+
+private:
+    QWidget *buildOptions();
+    void feed();
+    void activate();
+    void step(int delta);
+    void togglePause();
+    void editProfile();
+    void refresh();
+    void showPhase(session::CaregiverPhase phase);
+
+    session::FeedingSession &m_session;
+    SwitchInput m_switch;
+    int m_bowl = 0;
+    std::array<QPushButton *, session::kBowlCount> m_bowls{};
+    QButtonGroup *m_bowlGroup = nullptr;
+    QPushButton *m_feed = nullptr;
+    QPushButton *m_done = nullptr;
+    QPushButton *m_pause = nullptr;
+    QLabel *m_reason = nullptr;
+    std::array<QLabel *, 5> m_steps{};
+    QProgressBar *m_progress = nullptr;
+    QComboBox *m_speed = nullptr;
+    QComboBox *m_dwell = nullptr;
+    QComboBox *m_controls = nullptr;
+    QString m_lastError;
+};
+
+} // namespace spoonbot

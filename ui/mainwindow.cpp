@@ -1,0 +1,135 @@
+#include "mainwindow.h"
+
+#include "caregiver/caregiverscreen.h"
+#include "engineering/engineeringscreen.h"
+#include "escapestop.h"
+#include "link/portdiscovery.h"
+#include "settings/settingsscreen.h"
+#include "stopbar.h"
+#include "teach/teachscreen.h"
+#include "view3d/armview3d.h"
+
+#include <QTabBar>
+#include <QTabWidget>
+#include <QVBoxLayout>
+
+namespace spoonbot {
+
+using session::SessionState;
+
+MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
+    : QMainWindow(parent)
+    , m_context(context)
+{
+    setWindowTitle(tr("spoonbot"));
+    const RobotModel &model = context.config().model();
+    m_stopBar = new StopBar(this);
+    m_caregiver = new CaregiverScreen(context.session(), this);
+    m_teach = new TeachScreen(context, this);
+    m_engineering = new EngineeringScreen(model, this);
+    m_armView = new ArmView3D(model, this);
+    m_settings = new SettingsScreen(context, this);
+
+    m_tabs = new QTabWidget(this);
+    m_tabs->setAccessibleName(tr("Screens"));
+    m_tabs->addTab(m_caregiver, tr("Feed"));
+    m_tabs->addTab(m_teach, tr("Teach"));
+    m_tabs->addTab(m_engineering, tr("Engineering"));
+    m_tabs->addTab(m_armView, tr("3D view"));
+    m_tabs->addTab(m_settings, tr("Settings"));
+    QFont tabFont = m_tabs->tabBar()->font();
+    tabFont.setPointSizeF(tabFont.pointSizeF() * 1.3);
+    m_tabs->tabBar()->setFont(tabFont);
+
+    auto *central = new QWidget(this);
+    auto *layout = new QVBoxLayout(central);
+    layout->addWidget(m_stopBar);
+    layout->addWidget(m_tabs, 1);
+    setCentralWidget(central);
+
+    session::FeedingSession &s = context.session();
+    m_escape = new EscapeStop(this);
+    connect(m_escape, &EscapeStop::stopRequested, &s, &session::FeedingSession::stop);
+    connect(m_stopBar, &StopBar::stopClicked, &s, &session::FeedingSession::stop);
+    connect(m_stopBar, &StopBar::clearClicked, &s, &session::FeedingSession::clearStop);
+    connect(&s, &session::FeedingSession::stateChanged, this, &MainWindow::showState);
+    connect(&s, &session::FeedingSession::phaseChanged, this, &MainWindow::showState);
+    connect(&s, &session::FeedingSession::profileChanged, this, &MainWindow::showProfile);
+    connect(&context.link(), &link::RobotLink::stateChanged, this, &MainWindow::showConnection);
+    connect(&context.link(), &link::RobotLink::telemetry, this,
+            [this](const link::Telemetry &t) { m_armView->setPose(t.commandedDeg); });
+    connect(m_caregiver, &CaregiverScreen::profileEdited, this, [this](const session::UserProfile &p) {
+        if (Status saved = m_context.profiles().save(p); !saved)
+            m_stopBar->setProfileText(tr("%1 (not saved: %2)").arg(p.name, QString::fromStdString(saved.error().message)));
+    });
+    connect(m_engineering, &EngineeringScreen::executeRequested, this, [this](const ExecutablePlan &plan) {
+        if (m_context.session().state() == SessionState::Ready)
+            m_context.link().execute(plan);
+    });
+    connect(&context.config(), &RobotConfigStore::modelChanged, this,
+            [this] { m_armView->setModel(m_context.config().model()); });
+    showConnection();
+    showState();
+    showProfile();
+}
+
+void MainWindow::showConnection()
+{
+    const link::LinkInfo &info = m_context.link().info();
+    switch (m_context.link().state()) {
+    case link::LinkState::Disconnected: m_stopBar->setConnectionText(tr("Not connected")); break;
+    case link::LinkState::Connecting: m_stopBar->setConnectionText(tr("Connecting…")); break;
+    default:
+        m_stopBar->setConnectionText(tr("%1 — firmware %2").arg(info.displayName, info.firmwareVersion));
+        break;
+    }
+}
+
+void MainWindow::showState()
+{
+    const session::FeedingSession &s = m_context.session();
+    const SessionState state = s.state();
+    QString text = session::displayName(state);
+    StatusSeverity severity = StatusSeverity::Normal;
+    switch (state) {
+    case SessionState::Moving:
+        text = tr("Moving — %1").arg(session::displayName(s.phase()).toLower());
+        severity = StatusSeverity::Busy;
+        break;
+    case SessionState::Paused:
+    case SessionState::WaitingForDone: severity = StatusSeverity::Warning; break;
+    case SessionState::Stopped:
+        text = tr("STOPPED — the arm holds still. Press Clear stop when it is safe.");
+        severity = StatusSeverity::Fault;
+        break;
+    case SessionState::Fault:
+        text = tr("Fault: %1").arg(s.faultReason());
+        severity = StatusSeverity::Fault;
+        break;
+    case SessionState::NotConnected:
+    case SessionState::Connecting: severity = StatusSeverity::Warning; break;
+    case SessionState::Ready: break;
+    }
+    m_stopBar->setStateText(text, severity);
+    m_stopBar->setLatched(state == SessionState::Stopped || state == SessionState::Fault);
+}
+
+void MainWindow::showProfile()
+{
+    const std::optional<session::UserProfile> &p = m_context.session().profile();
+    m_stopBar->setProfileText(p ? p->name : tr("none chosen"));
+    if (p) {
+        QMap<QString, JointVector> poses;
+        if (p->homeDeg)
+            poses.insert(tr("Home"), *p->homeDeg);
+        for (int b = 0; b < session::kBowlCount; ++b) {
+            if (p->bowls[static_cast<std::size_t>(b)].aboveDeg)
+                poses.insert(tr("Bowl %1").arg(b + 1), *p->bowls[static_cast<std::size_t>(b)].aboveDeg);
+        }
+        if (p->mouthDeg)
+            poses.insert(tr("Mouth"), *p->mouthDeg);
+        m_engineering->setSavedPoses(poses);
+    }
+}
+
+} // namespace spoonbot

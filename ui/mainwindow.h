@@ -1,0 +1,53 @@
+#pragma once
+// The application window: the STOP bar on top of every screen, and the screens as tabs —
+// Feed (caregiver, the default), Teach, Engineering, 3D view, Settings. Esc is STOP
+// everywhere, also while a dialog is open.
+
+#include "session/appcontext.h"
+
+#include <QMainWindow>
+
+class QTabWidget;
+
+namespace spoonbot {
+
+class ArmView3D;
+class CaregiverScreen;
+class EngineeringScreen;
+class EscapeStop;
+class SettingsScreen;
+class StopBar;
+class TeachScreen;
+
+class MainWindow : public QMainWindow
+{
+    Q_OBJECT
+
+public:
+    explicit MainWindow(session::AppContext &context, QWidget *parent = nullptr);
+
+    StopBar *stopBar() const { return m_stopBar; }
+    QTabWidget *tabs() const { return m_tabs; }
+    CaregiverScreen *caregiver() const { return m_caregiver; }
+    TeachScreen *teach() const { return m_teach; }
+    EngineeringScreen *engineering() const { return m_engineering; }
+    ArmView3D *armView() const { return m_armView; }
+    SettingsScreen *settings() const { return m_settings; }
+
+private:
+    void showState();
+    void showConnection();
+    void showProfile();
+
+    session::AppContext &m_context;
+    StopBar *m_stopBar = nullptr;
+    QTabWidget *m_tabs = nullptr;
+    CaregiverScreen *m_caregiver = nullptr;
+    TeachScreen *m_teach = nullptr;
+    EngineeringScreen *m_engineering = nullptr;
+    ArmView3D *m_armView = nullptr;
+    SettingsScreen *m_settings = nullptr;
+    EscapeStop *m_escape = nullptr;
+};
+
+} // namespace spoonbot

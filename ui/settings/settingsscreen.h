@@ -1,0 +1,51 @@
+#pragma once
+// Settings: which robot to talk to (a serial port, a typed path, or the simulated robot —
+// the default when no Arduino is plugged in), and the robot configuration (joint limits and
+// servo calibration) with validation, persisted, and a way back to the built-in defaults.
+
+#include "session/appcontext.h"
+
+#include <QWidget>
+
+class QComboBox;
+class QLabel;
+class QTableWidget;
+
+namespace spoonbot {
+
+//! QSettings key of the chosen port name.
+inline constexpr char kPortSettingKey[] = "connection/port";
+
+class SettingsScreen : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit SettingsScreen(session::AppContext &context, QWidget *parent = nullptr);
+
+    //! Where the edited robot configuration is kept: <AppConfigLocation>/robot.json.
+    static QString robotFilePath();
+    //! The port saved last time, or the first Arduino / the simulated robot.
+    static QString savedPortName();
+
+    QComboBox *portCombo() const { return m_port; }
+    QTableWidget *jointTable() const { return m_table; }
+    QLabel *messageLabel() const { return m_message; }
+    //! Validates the table as a robot model; applies and saves it, or says what is wrong.
+    bool applyTable();
+    void restoreDefaults();
+
+private:
+    QWidget *buildConnection();
+    QWidget *buildRobot();
+    void rescan();
+    void connectChosen();
+    void fillTable(const RobotModel &model);
+
+    session::AppContext &m_context;
+    QComboBox *m_port = nullptr;
+    QTableWidget *m_table = nullptr;
+    QLabel *m_message = nullptr;
+};
+
+} // namespace spoonbot

@@ -1,0 +1,313 @@
+#include "teach/teachscreen.h"
+
+#include "kinematics/fksolverdh.h"
+#include "session/teachmath.h"
+#include "teach/jogpanel.h"
+#include "view3d/armview3d.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace spoonbot {
+
+using session::SessionState;
+using session::UserProfile;
+
+namespace {
+
+QPushButton *button(const QString &text, const QString &accessible, QWidget *parent)
+{
+    auto *b = new QPushButton(text, parent);
+    b->setAccessibleName(accessible);
+    b->setMinimumHeight(40);
+    return b;
+}
+
+} // namespace
+
+TeachScreen::TeachScreen(session::AppContext &context, QWidget *parent)
+    : QWidget(parent)
+    , m_context(context)
+{
+    const RobotModel &model = context.config().model();
+    m_jog = new JogPanel(model, this);
+    m_view = new ArmView3D(model, this);
+    m_view->setMinimumSize(360, 300);
+    m_message = new QLabel(this);
+    m_message->setAccessibleName(tr("Teach message"));
+    m_message->setWordWrap(true);
+
+    auto *left = new QVBoxLayout;
+    left->addWidget(m_jog);
+    left->addWidget(buildSaveBox());
+    left->addWidget(buildMoveBox());
+    left->addStretch(1);
+    auto *columns = new QHBoxLayout;
+    columns->addLayout(left, 3);
+    columns->addWidget(m_view, 2);
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(buildProfileRow());
+    layout->addLayout(columns, 1);
+    layout->addWidget(m_message);
+
+    session::FeedingSession &s = context.session();
+    connect(m_jog, &JogPanel::targetChanged, this, [this](const JointVector &target) {
+        if (Status st = m_context.session().moveTo(target); !st)
+            say(tr("The arm cannot move now: %1").arg(QString::fromStdString(st.error().message)), true);
+    });
+    connect(m_jog, &JogPanel::jogRefused, this, [this](const QString &text) { say(text, true); });
+    connect(&s, &session::FeedingSession::stateChanged, this, [this](SessionState state) {
+        if (state == SessionState::Ready)
+            m_jog->setPose(m_context.session().holdingDeg());
+    });
+    connect(&context.link(), &link::RobotLink::telemetry, this,
+            [this](const link::Telemetry &t) { m_view->setPose(t.commandedDeg); });
+    connect(&s, &session::FeedingSession::profileChanged, this, &TeachScreen::showMarkers);
+    connect(&context.config(), &RobotConfigStore::modelChanged, this, [this] {
+        m_jog->setModel(m_context.config().model());
+        m_view->setModel(m_context.config().model());
+    });
+    reloadNames(QString());
+}
+
+QWidget *TeachScreen::buildProfileRow()
+{
+    auto *box = new QGroupBox(tr("User profile"), this);
+    m_profileCombo = new QComboBox(box);
+    m_profileCombo->setAccessibleName(tr("User profile"));
+    m_profileCombo->setMinimumWidth(220);
+    auto *add = button(tr("New…"), tr("New profile"), box);
+    auto *rename = button(tr("Rename…"), tr("Rename profile"), box);
+    auto *copy = button(tr("Duplicate…"), tr("Duplicate profile"), box);
+    auto *remove = button(tr("Delete…"), tr("Delete profile"), box);
+    auto *row = new QHBoxLayout(box);
+    row->addWidget(m_profileCombo, 1);
+    for (QPushButton *b : {add, rename, copy, remove})
+        row->addWidget(b);
+    connect(m_profileCombo, &QComboBox::textActivated, this, &TeachScreen::chooseProfile);
+    connect(add, &QPushButton::clicked, this, &TeachScreen::newProfile);
+    connect(rename, &QPushButton::clicked, this, &TeachScreen::renameProfile);
+    connect(copy, &QPushButton::clicked, this, &TeachScreen::duplicateProfile);
+    connect(remove, &QPushButton::clicked, this, &TeachScreen::deleteProfile);
+    return box;
+}
+
+QWidget *TeachScreen::buildSaveBox()
+{
+    auto *box = new QGroupBox(tr("Save this pose"), this);
+    m_saveHome = button(tr("Save as Home"), tr("Save as home"), box);
+    m_saveMouth = button(tr("Save as Mouth"), tr("Save as mouth"), box);
+    m_saveBowl = button(tr("Save as Bowl"), tr("Save as bowl"), box);
+    m_bowl = new QSpinBox(box);
+    m_bowl->setAccessibleName(tr("Bowl number"));
+    m_bowl->setRange(1, session::kBowlCount);
+    m_bowl->setPrefix(tr("Bowl "));
+    m_dip = new QDoubleSpinBox(box);
+    m_dip->setAccessibleName(tr("Dip depth in millimetres"));
+    m_dip->setRange(0.0, 80.0);
+    m_dip->setValue(20.0);
+    m_dip->setSuffix(tr(" mm deep"));
+    m_scoop = new QDoubleSpinBox(box);
+    m_scoop->setAccessibleName(tr("Scoop length in millimetres"));
+    m_scoop->setRange(0.0, 60.0);
+    m_scoop->setValue(15.0);
+    m_scoop->setSuffix(tr(" mm scoop"));
+    auto *grid = new QGridLayout(box);
+    grid->addWidget(m_saveHome, 0, 0);
+    grid->addWidget(m_saveMouth, 0, 1);
+    grid->addWidget(m_bowl, 1, 0);
+    grid->addWidget(m_dip, 1, 1);
+    grid->addWidget(m_scoop, 1, 2);
+    grid->addWidget(m_saveBowl, 1, 3);
+    connect(m_saveHome, &QPushButton::clicked, this, [this] { savePose(Slot::Home); });
+    connect(m_saveMouth, &QPushButton::clicked, this, [this] { savePose(Slot::Mouth); });
+    connect(m_saveBowl, &QPushButton::clicked, this, [this] { savePose(Slot::Bowl); });
+    return box;
+}
+
+QWidget *TeachScreen::buildMoveBox()
+{
+    auto *box = new QGroupBox(tr("Test: move to a saved pose"), this);
+    auto *row = new QHBoxLayout(box);
+    const auto add = [&](const QString &name, std::function<std::optional<JointVector>(const UserProfile &)> pose) {
+        QPushButton *b = button(name, tr("Move to %1").arg(name), box);
+        row->addWidget(b);
+        connect(b, &QPushButton::clicked, this, [this, name, pose] {
+            const std::optional<UserProfile> &p = m_context.session().profile();
+            moveTo(p ? pose(*p) : std::nullopt, name);
+        });
+    };
+    add(tr("Home"), [](const UserProfile &p) { return p.homeDeg; });
+    for (int b = 0; b < session::kBowlCount; ++b)
+        add(tr("Bowl %1").arg(b + 1), [b](const UserProfile &p) { return p.bowls[static_cast<std::size_t>(b)].aboveDeg; });
+    add(tr("Mouth"), [](const UserProfile &p) { return p.mouthDeg; });
+    return box;
+}
+
+void TeachScreen::reloadNames(const QString &select)
+{
+    const QStringList names = m_context.profiles().names();
+    {
+        QSignalBlocker blocker(m_profileCombo);
+        m_profileCombo->clear();
+        m_profileCombo->addItems(names);
+    }
+    const QString chosen = names.contains(select) ? select : (names.isEmpty() ? QString() : names.front());
+    if (chosen.isEmpty()) {
+        m_context.session().setProfile(std::nullopt);
+        say(tr("No user profile yet: press New… to create one."));
+        return;
+    }
+    chooseProfile(chosen);
+}
+
+void TeachScreen::chooseProfile(const QString &name)
+{
+    m_profileCombo->setCurrentText(name);
+    Result<UserProfile> profile = m_context.profiles().load(name);
+    if (!profile) {
+        m_context.session().setProfile(std::nullopt);
+        say(tr("Profile \"%1\" could not be read, so it was not used and the file was kept as it is: %2")
+                .arg(name, QString::fromStdString(profile.error().message)),
+            true);
+        return;
+    }
+    m_context.session().setProfile(*profile);
+    say(tr("Profile \"%1\" is in use.").arg(name));
+}
+
+bool TeachScreen::savePose(Slot slot)
+{
+    const std::optional<UserProfile> &current = m_context.session().profile();
+    if (!current) {
+        say(tr("Choose or create a user profile first."), true);
+        return false;
+    }
+    UserProfile candidate = *current;
+    const JointVector pose = m_jog->pose();
+    QString what;
+    switch (slot) {
+    case Slot::Home: candidate.homeDeg = pose; what = tr("home"); break;
+    case Slot::Mouth: candidate.mouthDeg = pose; what = tr("mouth"); break;
+    case Slot::Bowl: {
+        session::TaughtBowl &bowl = candidate.bowls[static_cast<std::size_t>(m_bowl->value() - 1)];
+        bowl.aboveDeg = pose;
+        bowl.dipDepthMm = m_dip->value();
+        bowl.scoopLengthMm = m_scoop->value();
+        what = tr("bowl %1").arg(m_bowl->value());
+        break;
+    }
+    }
+    Status valid = session::validateProfile(m_context.config().model(), candidate);
+    if (valid)
+        valid = m_context.profiles().save(candidate);
+    if (!valid) {
+        say(tr("Not saved as %1: %2").arg(what, QString::fromStdString(valid.error().message)), true);
+        return false;
+    }
+    m_context.session().setProfile(candidate);
+    say(tr("Saved as %1.").arg(what));
+    return true;
+}
+
+void TeachScreen::moveTo(const std::optional<JointVector> &poseDeg, const QString &name)
+{
+    if (!poseDeg) {
+        say(tr("%1 is not taught yet.").arg(name), true);
+        return;
+    }
+    m_jog->setPose(*poseDeg);
+    if (Status s = m_context.session().moveTo(*poseDeg); !s)
+        say(tr("Cannot move to %1: %2").arg(name, QString::fromStdString(s.error().message)), true);
+}
+
+void TeachScreen::newProfile()
+{
+    const QString name = QInputDialog::getText(this, tr("New profile"), tr("Name of the person:"));
+    if (name.isEmpty())
+        return;
+    if (Result<UserProfile> p = m_context.profiles().create(name); !p) {
+        say(QString::fromStdString(p.error().message), true);
+        return;
+    }
+    reloadNames(name);
+}
+
+void TeachScreen::renameProfile()
+{
+    const QString from = m_profileCombo->currentText();
+    const QString to = QInputDialog::getText(this, tr("Rename profile"), tr("New name:"), QLineEdit::Normal, from);
+    if (from.isEmpty() || to.isEmpty() || to == from)
+        return;
+    if (Status s = m_context.profiles().rename(from, to); !s) {
+        say(QString::fromStdString(s.error().message), true);
+        return;
+    }
+    reloadNames(to);
+}
+
+void TeachScreen::duplicateProfile()
+{
+    const QString from = m_profileCombo->currentText();
+    const QString to = QInputDialog::getText(this, tr("Duplicate profile"), tr("Name of the copy:"),
+                                             QLineEdit::Normal, tr("%1 (copy)").arg(from));
+    if (from.isEmpty() || to.isEmpty())
+        return;
+    if (Result<UserProfile> p = m_context.profiles().duplicate(from, to); !p) {
+        say(QString::fromStdString(p.error().message), true);
+        return;
+    }
+    reloadNames(to);
+}
+
+void TeachScreen::deleteProfile()
+{
+    const QString name = m_profileCombo->currentText();
+    if (name.isEmpty())
+        return;
+    const auto answer = QMessageBox::question(
+        this, tr("Delete profile"), tr("Delete the profile \"%1\" and all its taught poses? This cannot be undone.").arg(name),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+    if (answer != QMessageBox::Yes)
+        return;
+    if (Status s = m_context.profiles().remove(name); !s) {
+        say(QString::fromStdString(s.error().message), true);
+        return;
+    }
+    reloadNames(QString());
+}
+
+void TeachScreen::showMarkers()
+{
+    const std::optional<UserProfile> &p = m_context.session().profile();
+    const FkSolverDh fk(m_context.config().model());
+    std::vector<Eigen::Vector3d> bowls;
+    std::optional<Eigen::Vector3d> mouth;
+    if (p) {
+        for (const session::TaughtBowl &b : p->bowls) {
+            if (b.aboveDeg)
+                bowls.push_back(fk.jntToSpoon(*b.aboveDeg).tipMm);
+        }
+        if (p->mouthDeg)
+            mouth = fk.jntToSpoon(*p->mouthDeg).tipMm;
+    }
+    m_view->setMarkers(bowls, mouth);
+}
+
+void TeachScreen::say(const QString &text, bool problem)
+{
+    m_message->setText(text);
+    m_message->setStyleSheet(problem ? QStringLiteral("color: #b71c1c; font-weight: bold;") : QString());
+}
+
+} // namespace spoonbot

@@ -1,0 +1,70 @@
+#pragma once
+// Teaching: choose or manage the user profile, jog the arm (joints or spoon), save the pose
+// as Home, Bowl N (with dip depth and scoop length) or Mouth after validation, and move to
+// any saved pose. A 3D view shows the live arm and the taught poses.
+
+#include "session/appcontext.h"
+
+#include <QWidget>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+
+namespace spoonbot {
+
+class ArmView3D;
+class JogPanel;
+
+class TeachScreen : public QWidget
+{
+    Q_OBJECT
+
+public:
+    explicit TeachScreen(session::AppContext &context, QWidget *parent = nullptr);
+
+    //! Makes `name` the current profile (loads it; a file that does not parse is reported).
+    void chooseProfile(const QString &name);
+
+    JogPanel *jogPanel() const { return m_jog; }
+    QComboBox *profileCombo() const { return m_profileCombo; }
+    QLabel *messageLabel() const { return m_message; }
+    ArmView3D *armView() const { return m_view; }
+    QPushButton *saveHomeButton() const { return m_saveHome; }
+    QPushButton *saveBowlButton() const { return m_saveBowl; }
+    QPushButton *saveMouthButton() const { return m_saveMouth; }
+    QSpinBox *bowlSpin() const { return m_bowl; }
+
+    enum class Slot { Home, Bowl, Mouth };
+    //! Validates the current jog pose as `slot` and saves the profile; false with a message if not.
+    bool savePose(Slot slot);
+
+private:
+    QWidget *buildProfileRow();
+    QWidget *buildSaveBox();
+    QWidget *buildMoveBox();
+    void reloadNames(const QString &select);
+    void newProfile();
+    void renameProfile();
+    void duplicateProfile();
+    void deleteProfile();
+    void moveTo(const std::optional<JointVector> &poseDeg, const QString &name);
+    void showMarkers();
+    void say(const QString &text, bool problem = false);
+
+    session::AppContext &m_context;
+    QComboBox *m_profileCombo = nullptr;
+    JogPanel *m_jog = nullptr;
+    ArmView3D *m_view = nullptr;
+    QSpinBox *m_bowl = nullptr;
+    QDoubleSpinBox *m_dip = nullptr;
+    QDoubleSpinBox *m_scoop = nullptr;
+    QPushButton *m_saveHome = nullptr;
+    QPushButton *m_saveBowl = nullptr;
+    QPushButton *m_saveMouth = nullptr;
+    QLabel *m_message = nullptr;
+};
+
+} // namespace spoonbot
