@@ -14,5 +14,7 @@ int runCoeffs(const QStringList &arguments);
 int runCompare(const QStringList &arguments);
 int runPorts(const QStringList &arguments);
 int runRun(const QStringList &arguments);
+int runCycle(const QStringList &arguments);
+int runVia(const QStringList &arguments);
 
 } // namespace spoonbot::cli

@@ -14,6 +14,8 @@ const QList<Command> &commands()
         {"compare", "Compare profiles at 0, T/2, T and their peaks (paper Table VII)", runCompare},
         {"ports", "Serial ports and the simulated robot spoonbot can connect to", runPorts},
         {"run", "Execute one move on the robot or 'sim', with progress; Ctrl-C stops", runRun},
+        {"cycle", "Plan the feeding cycle from a poses file, with phases and delivery metrics", runCycle},
+        {"via", "Plan a move through waypoints, stopping at each or smooth through", runVia},
     };
     return list;
 }
