@@ -1,1 +1,83 @@
-# Filled by the packaging work.
+# Install rules for everything but the binaries (app/ installs those) and the Debian package.
+# `cmake --install build --prefix /usr` or `cpack -G DEB --config build/CPackConfig.cmake`.
+
+# udev reads rules from /usr/lib/udev/rules.d (Debian 12), not from the multiarch libdir and
+# not from /usr/local: with another prefix, copy the rule to /etc/udev/rules.d.
+set(SPOONBOT_UDEV_RULES_DIR "lib/udev/rules.d" CACHE STRING "udev rules directory, relative to the prefix")
+set(SPOONBOT_DATA_DIR ${CMAKE_INSTALL_DATADIR}/spoonbot)
+set(SPOONBOT_APP_ID invalid.example.spoonbot)
+# Date of the release PROJECT_VERSION names (AppStream); set with the version.
+set(SPOONBOT_RELEASE_DATE 2026-12-13)
+
+# --- Robot data and firmware (share/spoonbot/) ---
+install(FILES ${PROJECT_SOURCE_DIR}/resources/robots/parikh-5dof.json DESTINATION ${SPOONBOT_DATA_DIR}/robots)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/poses/example-poses.json DESTINATION ${SPOONBOT_DATA_DIR}/poses)
+if(TARGET firmware)
+    include(ExternalProject)
+    ExternalProject_Get_Property(firmware BINARY_DIR)
+    install(FILES ${BINARY_DIR}/spoonbot-firmware.hex DESTINATION ${SPOONBOT_DATA_DIR}/firmware)
+else()
+    message(STATUS "no firmware target: the package will not contain the firmware .hex")
+endif()
+
+# --- Desktop integration ---
+install(FILES 70-spoonbot.rules DESTINATION ${SPOONBOT_UDEV_RULES_DIR})
+install(FILES ${SPOONBOT_APP_ID}.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+configure_file(${SPOONBOT_APP_ID}.metainfo.xml.in ${CMAKE_CURRENT_BINARY_DIR}/${SPOONBOT_APP_ID}.metainfo.xml @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${SPOONBOT_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+
+# The app icon: the SVG as drawn, plus PNG sizes rendered at build time with QSvgRenderer.
+set(SPOONBOT_ICON_SVG ${PROJECT_SOURCE_DIR}/resources/icons/spoonbot.svg)
+set(SPOONBOT_ICON_DIR ${CMAKE_INSTALL_DATADIR}/icons/hicolor)
+install(FILES ${SPOONBOT_ICON_SVG} DESTINATION ${SPOONBOT_ICON_DIR}/scalable/apps)
+if(SPOONBOT_BUILD_GUI)
+    qt_add_executable(spoonbot-svgtopng svgtopng.cpp)
+    set_target_properties(spoonbot-svgtopng PROPERTIES MACOSX_BUNDLE OFF)
+    target_link_libraries(spoonbot-svgtopng PRIVATE Qt6::Gui Qt6::Svg)
+    spoonbot_set_warnings(spoonbot-svgtopng)
+    set(spoonbot_icon_pngs)
+    foreach(size 48 64 128 256)
+        set(png ${CMAKE_CURRENT_BINARY_DIR}/icons/${size}x${size}/spoonbot.png)
+        add_custom_command(OUTPUT ${png}
+            COMMAND spoonbot-svgtopng ${SPOONBOT_ICON_SVG} ${png} ${size}
+            DEPENDS spoonbot-svgtopng ${SPOONBOT_ICON_SVG}
+            COMMENT "Rendering the ${size}x${size} app icon"
+            VERBATIM)
+        install(FILES ${png} DESTINATION ${SPOONBOT_ICON_DIR}/${size}x${size}/apps)
+        list(APPEND spoonbot_icon_pngs ${png})
+    endforeach()
+    add_custom_target(spoonbot-icons ALL DEPENDS ${spoonbot_icon_pngs})
+endif()
+
+# --- Debian package (CPack DEB) ---
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME spoonbot)
+set(CPACK_PACKAGE_VENDOR "The spoonbot developers")
+set(CPACK_PACKAGE_CONTACT "The spoonbot developers <spoonbot@example.invalid>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "drive a spoon-feeding robot arm and plan its trajectories")
+set(CPACK_PACKAGE_DESCRIPTION
+    "spoonbot drives a five-joint spoon-feeding robot arm (Arduino Mega 2560, five hobby\n"
+    "servos, MPU6050) for people who cannot feed themselves. A caregiver teaches the bowl\n"
+    "and mouth poses and presses Feed; the arm brings the spoon to the mouth kept level.\n"
+    "Engineers plan and compare joint trajectories of many polynomial orders and stream\n"
+    "them to the robot. Without a robot it runs on a simulated one.\n"
+    ".\n"
+    "The package contains the GUI (spoonbot), the command-line tool (spoonbot-cli), the\n"
+    "firmware and `spoonbot-cli flash` to write it with avrdude, and a udev rule giving\n"
+    "the logged-in user access to the robot's serial port.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_RELEASE 1)
+set(CPACK_DEBIAN_PACKAGE_SECTION electronics)
+set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
+set(CPACK_DEBIAN_PACKAGE_HOMEPAGE ${PROJECT_HOMEPAGE_URL})
+# Named, so the package says what it needs even where shlibdeps resolves less; shlibdeps
+# adds the exact versions and the C++ runtime.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "libqt6core6 (>= 6.4), libqt6gui6 (>= 6.4), libqt6widgets6 (>= 6.4), libqt6charts6 (>= 6.4), libqt6serialport6 (>= 6.4), libqt6svg6 (>= 6.4)")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS avrdude)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${CMAKE_CURRENT_SOURCE_DIR}/postinst)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)
+include(CPack)

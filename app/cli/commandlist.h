@@ -16,5 +16,6 @@ int runPorts(const QStringList &arguments);
 int runRun(const QStringList &arguments);
 int runCycle(const QStringList &arguments);
 int runVia(const QStringList &arguments);
+int runFlash(const QStringList &arguments);
 
 } // namespace spoonbot::cli

@@ -16,6 +16,7 @@ const QList<Command> &commands()
         {"run", "Execute one move on the robot or 'sim', with progress; Ctrl-C stops", runRun},
         {"cycle", "Plan the feeding cycle from a poses file, with phases and delivery metrics", runCycle},
         {"via", "Plan a move through waypoints, stopping at each or smooth through", runVia},
+        {"flash", "Write the firmware to the Arduino Mega with avrdude", runFlash},
     };
     return list;
 }

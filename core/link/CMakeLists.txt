@@ -2,7 +2,9 @@
 # which runs the firmware's portable controller (spoonbot_firmware_logic). Qt Core and
 # SerialPort, no widgets.
 add_library(spoonbot_link STATIC
+    avrdudeoutput.h avrdudeoutput.cpp
     executableplan.h executableplan.cpp
+    firmwareflasher.h firmwareflasher.cpp
     fixedpoint.h
     imusynth.h imusynth.cpp
     inflightwindow.h inflightwindow.cpp

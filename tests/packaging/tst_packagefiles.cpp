@@ -1,0 +1,131 @@
+// The files the package installs for the desktop, read as the system will read them: the
+// udev rule covers exactly the boards spoonbot recognises, the desktop entry and AppStream
+// metadata name each other, the program and the icon.
+
+#include "common/testmain.h"
+#include "link/portdiscovery.h"
+
+#include <QFile>
+#include <QFileInfo>
+#include <QRegularExpression>
+#include <QtTest/QTest>
+
+namespace {
+
+QString readFile(const QString &path)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly))
+        qFatal("cannot read %s", qPrintable(path));
+    return QString::fromUtf8(file.readAll());
+}
+
+const QString kRulesPath = QStringLiteral(SPOONBOT_SOURCE_DIR "/packaging/70-spoonbot.rules");
+const QString kDesktopPath = QStringLiteral(SPOONBOT_SOURCE_DIR "/packaging/invalid.example.spoonbot.desktop");
+const QString kMetainfoPath = QStringLiteral(SPOONBOT_BINARY_DIR "/packaging/invalid.example.spoonbot.metainfo.xml");
+
+struct UsbMatch
+{
+    quint16 vendor;
+    quint16 product;
+};
+
+//! Every vendor:product pair the rule's ATTRS lines match ("0010|0042" alternatives expanded).
+QList<UsbMatch> ruleMatches(const QString &rules)
+{
+    QList<UsbMatch> matches;
+    const QRegularExpression line(
+        QStringLiteral("^ATTRS\\{idVendor\\}==\"([0-9a-f]{4})\", ATTRS\\{idProduct\\}==\"([0-9a-f|]+)\""),
+        QRegularExpression::MultilineOption);
+    for (auto it = line.globalMatch(rules); it.hasNext();) {
+        const QRegularExpressionMatch match = it.next();
+        for (const QString &product : match.captured(2).split(QLatin1Char('|')))
+            matches.append({match.captured(1).toUShort(nullptr, 16), product.toUShort(nullptr, 16)});
+    }
+    return matches;
+}
+
+QString desktopValue(const QString &key)
+{
+    const QRegularExpression line(QStringLiteral("^%1=(.*)$").arg(key), QRegularExpression::MultilineOption);
+    return line.match(readFile(kDesktopPath)).captured(1);
+}
+
+QString xmlElement(const QString &xml, const QString &pattern)
+{
+    return QRegularExpression(pattern).match(xml).captured(1);
+}
+
+} // namespace
+
+class TestPackageFiles : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void udevRuleCoversTheMegaBoards_data()
+    {
+        QTest::addColumn<int>("vendor");
+        QTest::addColumn<int>("product");
+        QTest::newRow("Mega 2560 R1") << 0x2341 << 0x0010;
+        QTest::newRow("Mega 2560 R3") << 0x2341 << 0x0042;
+        QTest::newRow("Mega ADK 0210") << 0x2341 << 0x0210;
+        QTest::newRow("Mega 0242") << 0x2341 << 0x0242;
+        QTest::newRow("arduino.org 0010") << 0x2A03 << 0x0010;
+        QTest::newRow("arduino.org 0042") << 0x2A03 << 0x0042;
+        QTest::newRow("CH340 clone") << 0x1A86 << 0x7523;
+    }
+    void udevRuleCoversTheMegaBoards()
+    {
+        QFETCH(int, vendor);
+        QFETCH(int, product);
+        const QList<UsbMatch> matches = ruleMatches(readFile(kRulesPath));
+        QVERIFY(std::any_of(matches.cbegin(), matches.cend(),
+                            [&](const UsbMatch &m) { return m.vendor == vendor && m.product == product; }));
+        QVERIFY(spoonbot::link::isLikelyArduino(quint16(vendor), quint16(product)));
+    }
+
+    void udevRuleMatchesNothingSpoonbotWouldNotOffer()
+    {
+        const QList<UsbMatch> matches = ruleMatches(readFile(kRulesPath));
+        QCOMPARE(matches.size(), 7);
+        for (const UsbMatch &m : matches)
+            QVERIFY2(spoonbot::link::isLikelyArduino(m.vendor, m.product),
+                     qPrintable(QStringLiteral("%1:%2").arg(m.vendor, 4, 16, QLatin1Char('0')).arg(m.product, 4, 16, QLatin1Char('0'))));
+    }
+
+    void udevRuleGrantsTheSeatUserAndNamesTheBoard()
+    {
+        const QString rules = readFile(kRulesPath);
+        const QRegularExpression board(QStringLiteral("^LABEL=\"spoonbot_board\"\\n(.*)$"), QRegularExpression::MultilineOption);
+        const QString action = board.match(rules).captured(1);
+        for (const char *key : {"TAG+=\"uaccess\"", "MODE=\"0660\"", "GROUP=\"dialout\"", "SYMLINK+=\"spoonbot\"",
+                                "SYMLINK+=\"spoonbot-%k\""})
+            QVERIFY2(action.contains(QLatin1String(key)), key);
+        QVERIFY(rules.contains(QLatin1String("SUBSYSTEM!=\"tty\", GOTO=\"spoonbot_end\"")));
+        // logind applies uaccess in 73-seat-late.rules: the rule must sort before it.
+        QVERIFY(QFileInfo(kRulesPath).fileName() < QStringLiteral("73"));
+    }
+
+    void desktopEntryStartsTheInstalledProgram()
+    {
+        QCOMPARE(desktopValue(QStringLiteral("Exec")), QStringLiteral("spoonbot"));
+        QCOMPARE(desktopValue(QStringLiteral("Icon")), QStringLiteral("spoonbot"));
+        QCOMPARE(desktopValue(QStringLiteral("Type")), QStringLiteral("Application"));
+        QVERIFY(QFileInfo::exists(QStringLiteral(SPOONBOT_SOURCE_DIR "/resources/icons/spoonbot.svg")));
+    }
+
+    void metainfoNamesTheDesktopEntryAndThisVersion()
+    {
+        const QString xml = readFile(kMetainfoPath);
+        const QString id = xmlElement(xml, QStringLiteral("<id>([^<]+)</id>"));
+        QCOMPARE(id + QStringLiteral(".desktop"), QFileInfo(kDesktopPath).fileName());
+        QCOMPARE(xmlElement(xml, QStringLiteral("<launchable type=\"desktop-id\">([^<]+)</launchable>")),
+                 QFileInfo(kDesktopPath).fileName());
+        QCOMPARE(xmlElement(xml, QStringLiteral("<release version=\"([^\"]+)\"")), QStringLiteral(SPOONBOT_VERSION));
+        QVERIFY(!xml.contains(QLatin1Char('@'))); // every @VAR@ was configured
+    }
+};
+
+SPOONBOT_TEST_MAIN_CORE(TestPackageFiles)
+#include "tst_packagefiles.moc"
