@@ -7,3 +7,5 @@ if(SPOONBOT_BUILD_BENCHMARKS)
 endif()
 
 # 3D view (UI-3)
+spoonbot_add_qtest(NAME tst_view3d_camera SOURCES tst_view3d_camera.cpp LIBS spoonbot::ui PROPERTY)
+spoonbot_add_qtest(NAME tst_view3d SOURCES tst_view3d.cpp LIBS spoonbot::ui)

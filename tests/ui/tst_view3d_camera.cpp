@@ -218,9 +218,11 @@ void TestView3dCamera::sceneHasGhostsMarkersAndWholePath()
     const auto count = [&](SceneRole role) {
         return std::count_if(scene.shapes.begin(), scene.shapes.end(), [&](const SceneShape &s) { return s.role == role; });
     };
-    // A ghost is a whole arm: 4 links, the handle, 5 joints and the spoon bowl.
-    QCOMPARE(count(SceneRole::GhostStart), 11);
-    QCOMPARE(count(SceneRole::GhostGoal), 11);
+    // A ghost is a whole arm (4 links, the handle, 5 joints, the spoon bowl), in the ghost layer.
+    QCOMPARE(count(SceneRole::GhostStart), 0);
+    QCOMPARE(scene.ghosts.size(), std::size_t(22));
+    for (std::size_t i = 0; i < scene.ghosts.size(); ++i)
+        QCOMPARE(scene.ghosts[i].role, i < 11 ? SceneRole::GhostStart : SceneRole::GhostGoal);
     QCOMPARE(count(SceneRole::Link), 4);
     QCOMPARE(count(SceneRole::Joint), 5);
     QCOMPARE(count(SceneRole::Bowl), 4); // rim and tip dot per bowl

@@ -89,9 +89,9 @@ Scene ArmSceneBuilder::build(const SceneInput &input) const
                                               Eigen::Vector3d::UnitY(), kBaseRadiusMm),
                                       1.0});
     if (input.ghostStartDeg)
-        addArm(*input.ghostStartDeg, true, SceneRole::GhostStart, scene.shapes);
+        addArm(*input.ghostStartDeg, true, SceneRole::GhostStart, scene.ghosts);
     if (input.ghostGoalDeg)
-        addArm(*input.ghostGoalDeg, true, SceneRole::GhostGoal, scene.shapes);
+        addArm(*input.ghostGoalDeg, true, SceneRole::GhostGoal, scene.ghosts);
     addArm(input.poseDeg, false, SceneRole::Link, scene.shapes);
     addDropLine(tipMm(input.poseDeg), scene);
     addMarkers(input, scene);

@@ -44,7 +44,8 @@ struct SceneLabel
 struct Scene
 {
     std::vector<SceneShape> floor;  //!< grid, axes, plumb lines: under everything, drawn first
-    std::vector<SceneShape> shapes; //!< everything else: drawn far to near
+    std::vector<SceneShape> ghosts; //!< start/goal arms: drawn far to near in one translucent layer
+    std::vector<SceneShape> shapes; //!< everything else: drawn far to near, over the ghosts
     std::vector<SceneLabel> labels; //!< drawn last, on top
 };
 

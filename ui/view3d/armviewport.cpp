@@ -88,7 +88,7 @@ void ArmViewport::paintFrame(QPainter &painter, const QSize &size)
     sky.setColorAt(1.0, QColor(222, 228, 236));
     painter.fillRect(QRect(QPoint(0, 0), size), sky);
 
-    SceneRenderer::paint(painter, m_builder->build(m_input), m_camera);
+    m_renderer.paint(painter, m_builder->build(m_input), m_camera);
 
     painter.setPen(palette().color(QPalette::WindowText));
     const QRect textArea = QRect(QPoint(0, 0), size).adjusted(8, 6, -8, -6);

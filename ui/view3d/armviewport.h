@@ -4,6 +4,7 @@
 
 #include "view3d/armscene.h"
 #include "view3d/orbitcamera.h"
+#include "view3d/scenerenderer.h"
 
 #include <QPoint>
 #include <QWidget>
@@ -58,6 +59,7 @@ private:
     std::unique_ptr<ArmSceneBuilder> m_builder;
     SceneInput m_input;
     OrbitCamera m_camera;
+    SceneRenderer m_renderer;
     QPoint m_lastMousePx;
 };
 

@@ -124,6 +124,19 @@ bool inFront(const OrbitCamera &camera, const SceneShape &shape)
     });
 }
 
+void paintSorted(QPainter &painter, const OrbitCamera &camera, const std::vector<SceneShape> &shapes)
+{
+    std::vector<std::pair<double, const SceneShape *>> order;
+    order.reserve(shapes.size());
+    for (const SceneShape &shape : shapes) {
+        if (inFront(camera, shape))
+            order.emplace_back(sortDepth(camera, shape), &shape);
+    }
+    std::stable_sort(order.begin(), order.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
+    for (const auto &entry : order)
+        paintShape(painter, camera, *entry.second);
+}
+
 void paintLabel(QPainter &painter, const OrbitCamera &camera, const SceneLabel &label)
 {
     const ScreenPoint s = camera.project(label.anchorMm);
@@ -156,9 +169,9 @@ QColor SceneRenderer::fillColour(SceneRole role)
     case SceneRole::Joint: return QColor(245, 185, 60);
     case SceneRole::SpoonHandle: return QColor(165, 170, 182);
     case SceneRole::SpoonBowl: return QColor(195, 205, 222);
-    case SceneRole::GhostStart: return QColor(40, 170, 90, 80);
-    case SceneRole::GhostGoal: return QColor(190, 70, 200, 80);
-    case SceneRole::Bowl: return QColor(235, 145, 60, 120);
+    case SceneRole::GhostStart: return QColor(40, 170, 90);
+    case SceneRole::GhostGoal: return QColor(190, 70, 200);
+    case SceneRole::Bowl: return QColor(245, 200, 155);
     case SceneRole::Mouth: return QColor(220, 55, 85);
     case SceneRole::Path: return QColor(200, 30, 120);
     }
@@ -184,15 +197,22 @@ void SceneRenderer::paint(QPainter &painter, const Scene &scene, const OrbitCame
     for (const SceneShape &shape : scene.floor)
         paintShape(painter, camera, shape);
 
-    std::vector<std::pair<double, const SceneShape *>> order;
-    order.reserve(scene.shapes.size());
-    for (const SceneShape &shape : scene.shapes) {
-        if (inFront(camera, shape))
-            order.emplace_back(sortDepth(camera, shape), &shape);
+    if (!scene.ghosts.empty()) {
+        const qreal dpr = painter.device()->devicePixelRatioF();
+        const QSize sizePx(qRound(painter.device()->width() * dpr), qRound(painter.device()->height() * dpr));
+        if (m_ghostLayer.size() != sizePx)
+            m_ghostLayer = QImage(sizePx, QImage::Format_ARGB32_Premultiplied);
+        m_ghostLayer.setDevicePixelRatio(dpr);
+        m_ghostLayer.fill(Qt::transparent);
+        QPainter layer(&m_ghostLayer);
+        layer.setRenderHint(QPainter::Antialiasing, true);
+        paintSorted(layer, camera, scene.ghosts);
+        layer.end();
+        painter.setOpacity(kGhostOpacity);
+        painter.drawImage(QPointF(0, 0), m_ghostLayer);
+        painter.setOpacity(1.0);
     }
-    std::stable_sort(order.begin(), order.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
-    for (const auto &entry : order)
-        paintShape(painter, camera, *entry.second);
+    paintSorted(painter, camera, scene.shapes);
 
     for (const SceneLabel &label : scene.labels)
         paintLabel(painter, camera, label);

@@ -7,6 +7,7 @@
 
 #include <QColor>
 #include <QCoreApplication>
+#include <QImage>
 #include <QString>
 
 class QPainter;
@@ -18,13 +19,20 @@ class SceneRenderer
     Q_DECLARE_TR_FUNCTIONS(SceneRenderer)
 
 public:
-    //! Paints the scene over whatever is already on the painter's device (no background).
-    static void paint(QPainter &painter, const Scene &scene, const OrbitCamera &camera);
+    //! Opacity of the ghost layer: ghosts are drawn opaque into a layer blended once, because
+    //! the raster engine strokes translucent thick lines ~20x slower than opaque ones.
+    static constexpr double kGhostOpacity = 0.35;
 
-    //! Fill colour of a role (ghosts and bowls translucent).
+    //! Paints the scene over whatever is already on the painter's device (no background).
+    void paint(QPainter &painter, const Scene &scene, const OrbitCamera &camera);
+
+    //! Fill colour of a role; all opaque (ghosts get their transparency from the layer).
     static QColor fillColour(SceneRole role);
     //! The words of a label: "x", "Bowl 2", "Mouth".
     static QString labelText(const SceneLabel &label);
+
+private:
+    QImage m_ghostLayer; //!< reused between frames of the same size
 };
 
 } // namespace spoonbot
