@@ -10,12 +10,16 @@
 //   cost(q) = sum_i ((q_i - seed_i) / range_i)^2
 // where range_i = max_i - min_i. Without a seed, seed_i is the middle of joint i's range,
 // which keeps the answer away from the limits. The 1-D search samples lambda every
-// kLambdaStepDeg over the joint-5 window intersected with the two-link reach, then refines each
-// local minimum (root of d cost / d lambda) and each limit boundary the cost falls toward.
-// Minima closer together than one sample step can be missed; the pose itself is always exact.
+// kLambdaStepDeg (at least two segments per interval) over the joint-5 window intersected with
+// the two-link reach, then refines each local minimum (root of d cost / d lambda) and each limit
+// boundary the cost falls toward. Minima closer together than one sample step can be missed;
+// the pose itself is always exact.
 //
-// The seed's own lambda is always tried, and wherever the limit margin of infeasible samples
-// peaks, a golden-section search looks for a feasible island narrower than one step.
+// The seed's own lambda is tried first; then the segments are searched outward from the one
+// whose cost lower bound is least, and a segment whose bound (joints 2-4 sum to lambda, joint 5
+// is exact) cannot beat the best answer so far is skipped: pruning never changes the answer.
+// Where the limit margin of infeasible samples peaks between two samples, a golden-section
+// search looks for a feasible island narrower than one step.
 // Every answer is checked by forward kinematics (residual in diagnostics()).
 
 #include "common/error.h"
@@ -34,6 +38,8 @@ class IkSolverSpoonSearch
 public:
     //! [deg] coarse sampling step of the redundancy angle.
     static constexpr double kLambdaStepDeg = 7.5;
+    //! [count] most segments of one lambda interval (a full turn needs 48).
+    static constexpr int kMaxSegments = 64;
     //! [mm] and [deg]: an answer whose FK misses the target by more is refused (Singular).
     static constexpr double kResidualToleranceMm = 1e-6;
     static constexpr double kResidualToleranceDeg = 1e-6;
@@ -68,11 +74,35 @@ private:
         double baseCost = 0.0;
     };
 
+    //! Lower bound of the planar cost over a lambda range (no joint-1 part).
+    struct CostBound
+    {
+        double seedLambdaRad = 0.0; //!< [rad] lambda of the seed's joints 2-4
+        double sumWeight = 0.0;     //!< [1/rad^2] 1 / sum of 1/weight over joints 2-4
+        double lambda5Rad = 0.0;    //!< [rad] lambda that puts joint 5 at its seed
+        double weight5 = 0.0;       //!< [1/rad^2]
+        double over(double lo, double hi) const;
+    };
+
+    //! The lambda samples of one interval: lambda(0) = lo ... lambda(segments) = hi.
+    struct Grid
+    {
+        const PlanarGoal &goal;
+        double q1Rad = 0.0;
+        double baseCost = 0.0;
+        double lo = 0.0, hi = 0.0; //!< [rad]
+        int segments = 1;
+        double lambda(int i) const { return i == segments ? hi : lo + (hi - lo) * i / segments; }
+    };
+
     Status checkModel(const RobotModel &model) const;
     PlanarGoal planarGoal(double sigma, double radialMm, const SpoonTarget &target, double pitchRad) const;
     double wristExcessMm(const PlanarGoal &goal) const;
     void searchPlane(const PlanarGoal &goal, double q1Rad, double baseCost, Best &best);
     void consider(const PlanarSample &s, double q1Rad, double baseCost, Best &best) const;
+    CostBound costBound(const PlanarGoal &goal) const;
+    const std::array<PlanarSample, 2> &gridSample(const Grid &grid, int i, Best &best);
+    void searchSegment(const Grid &grid, int k, Best &best);
     PlanarSample evaluate(const Step &at, double lambdaRad);
     PlanarSample boundary(const Step &at, const PlanarSample &in, const PlanarSample &out);
     PlanarSample stationary(const Step &at, const PlanarSample &a, const PlanarSample &b);
@@ -92,6 +122,9 @@ private:
 
     IkDiagnostics m_diagnostics;
     PlanarSample m_leastInfeasible; //!< for the JointLimit message
+    //! Both elbows at each grid point of the interval being searched, evaluated on first use.
+    std::array<std::array<PlanarSample, 2>, kMaxSegments + 1> m_grid{};
+    std::array<bool, kMaxSegments + 1> m_gridDone{};
 };
 
 } // namespace spoonbot

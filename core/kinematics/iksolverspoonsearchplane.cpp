@@ -18,6 +18,9 @@ constexpr double kRootToleranceRad = 1e-12;
 constexpr double kEndNudgeRad = 1e-9;
 constexpr int kMaxRootIterations = 60;
 constexpr int kMaxIslandIterations = 40; //!< golden steps: a 15 deg bracket down to ~1e-6 deg
+//! Near a reach end d cost / d lambda is dominated by the two-link singularity, so an end
+//! sample's slope says nothing about the interior: every interval gets an interior sample.
+constexpr int kMinSegments = 2;
 
 struct Interval
 {
@@ -35,6 +38,13 @@ void intersectArc(double start, double len, double winLo, double winLen, std::ar
         out[static_cast<std::size_t>(count++)] = {winLo, std::min(s - kTwoPi + len, winHi)};
 }
 
+//! True if the limit margin has a local maximum strictly between samples a < b.
+bool marginPeaksBetween(const PlanarSample &a, const PlanarSample &b)
+{
+    return (a.dMargin > 0.0 && (b.dMargin < 0.0 || b.marginRad <= a.marginRad))
+           || (b.dMargin < 0.0 && a.marginRad <= b.marginRad);
+}
+
 } // namespace
 
 void IkSolverSpoonSearch::consider(const PlanarSample &s, double q1Rad, double baseCost, Best &best) const
@@ -42,6 +52,35 @@ void IkSolverSpoonSearch::consider(const PlanarSample &s, double q1Rad, double b
     if (!s.feasible() || (best.found && baseCost + s.cost >= best.cost))
         return;
     best = Best{baseCost + s.cost, q1Rad, s, true};
+}
+
+IkSolverSpoonSearch::CostBound IkSolverSpoonSearch::costBound(const PlanarGoal &goal) const
+{
+    // Joints 2-4 sum to lambda minus their offsets (mod 2pi): for that sum, sum w_k e_k^2 is
+    // smallest at e_k proportional to 1/w_k, giving (sum e)^2 / sum(1/w). Joint 5 is exact.
+    CostBound b;
+    b.seedLambdaRad = goal.seedRad[0] + goal.seedRad[1] + goal.seedRad[2] + m_chain.offsetRad[0]
+                      + m_chain.offsetRad[1] + m_chain.offsetRad[2];
+    b.sumWeight = 1.0 / (1.0 / m_chain.weight[0] + 1.0 / m_chain.weight[1] + 1.0 / m_chain.weight[2]);
+    b.lambda5Rad = goal.phi5Rad - m_chain.offsetRad[3] - goal.seedRad[3];
+    b.weight5 = m_chain.weight[3];
+    return b;
+}
+
+double IkSolverSpoonSearch::CostBound::over(double lo, double hi) const
+{
+    // A convex quadratic per turn count m of the sum; lo..hi is shorter than a turn, so the
+    // three turns nearest its middle cover it.
+    const double mid = 0.5 * (lo + hi);
+    const double m0 = std::round((seedLambdaRad - mid) / kTwoPi);
+    double least = std::numeric_limits<double>::infinity();
+    for (double m = m0 - 1.0; m <= m0 + 1.0; m += 1.0) {
+        const double centre = seedLambdaRad - kTwoPi * m;
+        const double at = std::clamp((sumWeight * centre + weight5 * lambda5Rad) / (sumWeight + weight5), lo, hi);
+        least = std::min(least, sumWeight * (at - centre) * (at - centre)
+                                    + weight5 * (at - lambda5Rad) * (at - lambda5Rad));
+    }
+    return least;
 }
 
 void IkSolverSpoonSearch::searchPlane(const PlanarGoal &goal, double q1Rad, double baseCost, Best &best)
@@ -72,14 +111,16 @@ void IkSolverSpoonSearch::searchPlane(const PlanarGoal &goal, double q1Rad, doub
             intersectArc(gamma - outer, outer - inner, winLo, winLen, intervals, count);
         }
     }
+    m_diagnostics.branches += 2;
+    const CostBound bound = costBound(goal);
+    auto hopeless = [&](double lo, double hi) { return best.found && baseCost + bound.over(lo, hi) >= best.cost; };
 
-    // The seed's own lambda is always tried: from a seed that solves the target, it is the answer.
-    const double seedLambda = goal.seedRad[0] + goal.seedRad[1] + goal.seedRad[2] + m_chain.offsetRad[0]
-                              + m_chain.offsetRad[1] + m_chain.offsetRad[2];
+    // The seed's own lambda is tried first: from a seed that solves the target, it is the answer,
+    // and a near seed gives a good bound for pruning the rest early.
     for (int n = 0; n < count; ++n) {
         const Interval &iv = intervals[static_cast<std::size_t>(n)];
-        const double lambda = wrapFrom(seedLambda, iv.lo);
-        if (lambda <= iv.hi) {
+        const double lambda = wrapFrom(bound.seedLambdaRad, iv.lo);
+        if (lambda <= iv.hi && !hopeless(lambda, lambda)) {
             for (const PlanarSample &s : evaluatePlanar(m_chain, goal, lambda))
                 consider(s, q1Rad, baseCost, best);
             m_diagnostics.evaluations += 2;
@@ -94,36 +135,57 @@ void IkSolverSpoonSearch::searchPlane(const PlanarGoal &goal, double q1Rad, doub
         // is infinite, its sign unknowable; just inside, it is finite and points the right way.
         const double lo = iv.hi - iv.lo > 4.0 * kEndNudgeRad ? iv.lo + kEndNudgeRad : 0.5 * (iv.lo + iv.hi);
         const double hi = iv.hi - iv.lo > 4.0 * kEndNudgeRad ? iv.hi - kEndNudgeRad : lo;
-        const int segments = std::max(1, static_cast<int>(std::ceil((hi - lo) / step)));
-        std::array<PlanarSample, 2> prev, prev2;
-        for (int i = 0; i <= segments; ++i) {
-            const double lambda = i == segments ? hi : lo + (hi - lo) * i / segments;
-            const std::array<PlanarSample, 2> cur = evaluatePlanar(m_chain, goal, lambda);
-            m_diagnostics.evaluations += 2;
-            for (std::size_t e = 0; e < 2; ++e) {
-                const PlanarSample &c = cur[e];
-                const Step at{goal, e == 0 ? 1 : -1, q1Rad, baseCost};
-                consider(c, q1Rad, baseCost, best);
-                if (!c.feasible() && c.marginRad > m_leastInfeasible.marginRad)
-                    m_leastInfeasible = c;
-                if (i >= 1)
-                    refineBetween(at, prev[e], c, best);
-                // Where the limit margin peaks below zero (at an end or between samples), a feasible
-                // island narrower than one step may hide.
-                const PlanarSample &p = prev[e];
-                if (i >= 1 && !p.feasible() && !c.feasible()
-                    && ((i == 1 && p.marginRad > c.marginRad) || (i == segments && c.marginRad > p.marginRad)))
-                    searchIsland(at, p, c, best);
-                if (i >= 2 && !p.feasible() && p.marginRad > prev2[e].marginRad && p.marginRad >= c.marginRad)
-                    searchIsland(at, prev2[e], c, best);
+        const int segments = std::clamp(static_cast<int>(std::ceil((hi - lo) / step)), kMinSegments, kMaxSegments);
+        const Grid grid{goal, q1Rad, baseCost, lo, hi, segments};
+        // Outward from the segment with the lowest bound, so the best answer comes early and the
+        // bound prunes the rest; segments that cannot beat the best are never sampled.
+        int start = 0;
+        double startBound = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < segments; ++k) {
+            const double b = bound.over(grid.lambda(k), grid.lambda(k + 1));
+            if (b < startBound) {
+                startBound = b;
+                start = k;
             }
-            prev2 = prev;
-            prev = cur;
         }
+        std::fill(m_gridDone.begin(), m_gridDone.begin() + segments + 1, false);
+        for (int k = start; k < segments; ++k)
+            if (!hopeless(grid.lambda(k), grid.lambda(k + 1)))
+                searchSegment(grid, k, best);
+        for (int k = start - 1; k >= 0; --k)
+            if (!hopeless(grid.lambda(k), grid.lambda(k + 1)))
+                searchSegment(grid, k, best);
     }
-    m_diagnostics.branches += 2;
 }
 
+const std::array<PlanarSample, 2> &IkSolverSpoonSearch::gridSample(const Grid &grid, int i, Best &best)
+{
+    auto &cur = m_grid[static_cast<std::size_t>(i)];
+    if (m_gridDone[static_cast<std::size_t>(i)])
+        return cur;
+    m_gridDone[static_cast<std::size_t>(i)] = true;
+    cur = evaluatePlanar(m_chain, grid.goal, grid.lambda(i));
+    m_diagnostics.evaluations += 2;
+    for (const PlanarSample &c : cur) {
+        consider(c, grid.q1Rad, grid.baseCost, best);
+        if (!c.feasible() && c.marginRad > m_leastInfeasible.marginRad)
+            m_leastInfeasible = c;
+    }
+    return cur;
+}
+
+void IkSolverSpoonSearch::searchSegment(const Grid &grid, int k, Best &best)
+{
+    const std::array<PlanarSample, 2> &a = gridSample(grid, k, best);
+    const std::array<PlanarSample, 2> &b = gridSample(grid, k + 1, best);
+    for (std::size_t e = 0; e < 2; ++e) {
+        const Step at{grid.goal, e == 0 ? 1 : -1, grid.q1Rad, grid.baseCost};
+        refineBetween(at, a[e], b[e], best);
+        // Where the limit margin peaks below zero, a feasible island narrower than one step may hide.
+        if (!a[e].feasible() && !b[e].feasible() && marginPeaksBetween(a[e], b[e]))
+            searchIsland(at, a[e], b[e], best);
+    }
+}
 PlanarSample IkSolverSpoonSearch::evaluate(const Step &at, double lambdaRad)
 {
     ++m_diagnostics.evaluations;

@@ -38,10 +38,29 @@ TwoLinkTarget twoLinkTarget(const PlanarChain &c, const PlanarGoal &g, double la
     return t;
 }
 
-double limitMargin(double q, double lo, double hi)
+//! Margin of q in [lo, lo + 2pi) to [lo, hi]; `rising` tells whether it grows with q.
+double limitMargin(double q, double lo, double hi, bool &rising)
 {
-    // q is in [lo, lo + 2pi): outside the limits the margin is the distance to the nearer one.
-    return q <= hi ? std::min(q - lo, hi - q) : -std::min(q - hi, lo + kTwoPi - q);
+    // Outside the limits the margin is minus the distance to the nearer one.
+    if (q <= hi) {
+        rising = q - lo < hi - q;
+        return rising ? q - lo : hi - q;
+    }
+    rising = lo + kTwoPi - q < q - hi;
+    return rising ? q - lo - kTwoPi : hi - q;
+}
+
+//! wrapFrom() for x within a few turns of lo, as the raw chain angles are: no fmod.
+double wrapNear(double x, double lo)
+{
+    double r = x - lo;
+    if (!(std::abs(r) < 4.0 * kTwoPi))
+        return wrapFrom(x, lo);
+    while (r < 0.0)
+        r += kTwoPi;
+    while (r >= kTwoPi)
+        r -= kTwoPi;
+    return lo + r;
 }
 
 PlanarSample finish(const PlanarChain &c, const PlanarGoal &g, const TwoLinkTarget &t, int elbow)
@@ -62,12 +81,15 @@ PlanarSample finish(const PlanarChain &c, const PlanarGoal &g, const TwoLinkTarg
     const double raw[4] = {phi2 - c.offsetRad[0], phi3 - phi2 - c.offsetRad[1],
                            t.lambdaRad - phi3 - c.offsetRad[2], g.phi5Rad - t.lambdaRad - c.offsetRad[3]};
     s.marginRad = std::numeric_limits<double>::infinity();
+    bool rising = true;
     for (int k = 0; k < 3; ++k) {
-        s.qRad[k] = wrapFrom(raw[k], c.minRad[k]);
-        const double m = limitMargin(s.qRad[k], c.minRad[k], c.maxRad[k]);
+        s.qRad[k] = wrapNear(raw[k], c.minRad[k]);
+        bool up = true;
+        const double m = limitMargin(s.qRad[k], c.minRad[k], c.maxRad[k], up);
         if (m < s.marginRad) {
             s.marginRad = m;
             s.limitingJoint = k;
+            rising = up;
         }
     }
     s.qRad[3] = std::clamp(raw[3], c.minRad[3], c.maxRad[3]);
@@ -80,6 +102,7 @@ PlanarSample finish(const PlanarChain &c, const PlanarGoal &g, const TwoLinkTarg
     const double dPhi2 = (dpx * by - dpy * bx) / det;
     const double dPhi3 = (ax * dpy - ay * dpx) / det;
     const double dq[4] = {dPhi2, dPhi3 - dPhi2, 1.0 - dPhi3, -1.0};
+    s.dMargin = rising ? dq[s.limitingJoint] : -dq[s.limitingJoint];
     for (int k = 0; k < 4; ++k) {
         const double e = s.qRad[k] - g.seedRad[k];
         s.cost += c.weight[k] * e * e;

@@ -33,6 +33,7 @@ struct PlanarSample
     std::array<double, 4> qRad{};   //!< [rad] joints 2..5, wrapped into [min, min + 2pi)
     double marginRad = 0.0;         //!< [rad] distance to the nearest limit of joints 2-4; < 0 outside
     int limitingJoint = 0;          //!< 0..2: which of joints 2-4 sets marginRad
+    double dMargin = 0.0;           //!< d marginRad / d lambda (of the limiting joint's side)
     double cost = 0.0;              //!< sum of weight * (q - seed)^2 over joints 2..5
     double dCost = 0.0;             //!< d cost / d lambda; NaN at the two-link singularity
     bool feasible() const { return marginRad >= 0.0; }

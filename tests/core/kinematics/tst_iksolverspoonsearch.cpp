@@ -126,6 +126,36 @@ private slots:
         }
     }
 
+    void seedCriterionExactCases_data()
+    {
+        QTest::addColumn<RobotModel>("model");
+        QTest::addColumn<JointVector>("qDeg");
+        QTest::addColumn<JointVector>("seedDeg");
+        // Case 4043 of the offset-spoon property run at --cases 5000: joints 2-4 nearly straight,
+        // the lambda interval 7 deg wide, the optimum just inside its reach end. Sampling only the
+        // two ends returned cost 0.00310009, 0.2% above this pose's 0.00309381.
+        QTest::newRow("offset spoon, optimum at a reach end")
+            << offsetSpoonModel()
+            << joints(40.806033131330778, 150.29127062751093, -9.9629151378288441, 4.8203352633298238,
+                      -44.364484071586332)
+            << joints(40.43624374071841, 142.93881941264297, -7.6655731641402998, 10.183682518410359,
+                      -40.896492540742123);
+    }
+
+    void seedCriterionExactCases()
+    {
+        QFETCH(RobotModel, model);
+        QFETCH(JointVector, qDeg);
+        QFETCH(JointVector, seedDeg);
+        IkSolverSpoonSearch ik(model);
+        const Result<JointVector> r = ik.cartToJnt(targetOf(FkSolverDh(model), qDeg), seedDeg);
+        QVERIFY2(r.ok(), r.error().message.c_str());
+        QVERIFY(withinLimits(model, *r));
+        QVERIFY2(seedCost(model, *r, seedDeg) <= seedCost(model, qDeg, seedDeg) + 1e-9,
+                 qPrintable(QString("cost %1 > %2").arg(seedCost(model, *r, seedDeg), 0, 'g', 9)
+                                .arg(seedCost(model, qDeg, seedDeg), 0, 'g', 9)));
+    }
+
     void seedThatSolvesIsReturned()
     {
         const RobotModel model = defaultRobotModel();
