@@ -17,6 +17,7 @@ qt_add_executable(spoonbot-cli
     cli/cmd_via.cpp
     cli/cmd_flash.cpp
     cli/planoutput.cpp cli/planoutput.h
+    cli/cycleoptions.cpp cli/cycleoptions.h
 )
 set_target_properties(spoonbot-cli PROPERTIES MACOSX_BUNDLE OFF)
 target_compile_definitions(spoonbot-cli PRIVATE SPOONBOT_VERSION="${PROJECT_VERSION}")

@@ -1,7 +1,8 @@
-// spoonbot-cli run: connect to the robot (or "sim"), execute one move with a progress line
-// on stderr, print a summary; Ctrl-C stops the robot.
+// spoonbot-cli run: connect to the robot (or "sim"), execute one move or one feeding cycle
+// with a progress line on stderr, print a summary; Ctrl-C stops the robot.
 
 #include "commandlist.h"
+#include "cycleoptions.h"
 #include "moveoptions.h"
 #include "options.h"
 #include "robotoption.h"
@@ -65,30 +66,54 @@ private:
     std::unique_ptr<QSocketNotifier> m_notifier;
 };
 
+//! The move of the options, or the feeding cycle of --cycle: its first plan ends at the mouth
+//! when the cycle waits for Done, and the second (retreat and return) follows.
+Result<std::vector<ExecutablePlan>> plansFromOptions(const QCommandLineParser &parser, const RobotModel &model)
+{
+    if (!parser.isSet(QStringLiteral("cycle"))) {
+        const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")));
+        if (!trajectory)
+            return trajectory.error();
+        return std::vector<ExecutablePlan>{toExecutablePlan(*trajectory)};
+    }
+    const Result<PosesFile> file = posesFromOptions(parser, QStringLiteral("cycle"));
+    if (!file)
+        return file.error();
+    const Result<FeedingPlan> planned = FeedingCyclePlanner(model).plan(file->poses, file->parameters);
+    if (!planned)
+        return planned.error();
+    std::vector<ExecutablePlan> plans{sharedExecutablePlan(planned->plan)};
+    if (planned->afterContinue)
+        plans.push_back(sharedExecutablePlan(*planned->afterContinue));
+    return plans;
+}
+
 } // namespace
 
 int runRun(const QStringList &arguments)
 {
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
-        "Execute one move on the robot: connect, stream, report progress on stderr, print a summary. "
-        "Ctrl-C stops the robot."));
+        "Execute one move (--from/--to) or one feeding cycle (--cycle FILE) on the robot: connect, stream, "
+        "report progress on stderr, print a summary. A cycle that waits for Done at the mouth retreats when "
+        "Enter is pressed (or stdin closes). Ctrl-C stops the robot."));
     parser.addOption({QStringLiteral("port"),
                       QStringLiteral("Serial port or pty path, or 'sim' (default: the first Arduino, else sim)."),
                       QStringLiteral("PATH")});
     parser.addOption({QStringLiteral("profile"), QStringLiteral("Profile of the move (see plan --help)."),
                       QStringLiteral("NAME"), QStringLiteral("quintic")});
     addMoveOptions(parser);
+    addCycleOptions(parser, QStringLiteral("cycle"));
     addRobotOption(parser);
     if (const auto exit = parseArguments(parser, arguments))
         return *exit;
     const auto model = robotFromOptions(parser);
     if (!model)
         return failInput(model.error());
-    const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")));
-    if (!trajectory)
-        return failInput(trajectory.error());
-    const ExecutablePlan plan = toExecutablePlan(*trajectory);
+    const auto plans = plansFromOptions(parser, *model);
+    if (!plans)
+        return failInput(plans.error());
+    std::size_t next = 0; // the plan to execute next
     const QString port = parser.isSet(QStringLiteral("port")) ? parser.value(QStringLiteral("port"))
                                                               : link::defaultPortName();
 
@@ -96,6 +121,7 @@ int runRun(const QStringList &arguments)
     QTextStream out(stdout);
     link::RobotLink robot(link::defaultTransportFactory(*model));
     int exitCode = kExitFailure;
+    std::unique_ptr<QSocketNotifier> continueKey; // Enter = Done, while the cycle waits at the mouth
     bool interrupted = false;
     const auto finish = [&](int code) {
         exitCode = code;
@@ -108,8 +134,7 @@ int runRun(const QStringList &arguments)
     QObject::connect(&robot, &link::RobotLink::connected, [&](const link::LinkInfo &info) {
         err << "connected to " << info.displayName << " (firmware " << info.firmwareVersion << ")\n";
         err.flush();
-        const Status started = robot.execute(plan);
-        if (!started)
+        if (!robot.execute((*plans)[next++]))
             finish(kExitBadInput); // the error was printed by errorOccurred
     });
     QObject::connect(&robot, &link::RobotLink::progress, [&](double executedS, double durationS, const QString &phase) {
@@ -147,7 +172,20 @@ int runRun(const QStringList &arguments)
             << "resent_setpoints: " << s.resentSetpoints << '\n'
             << "crc_errors: " << s.crcErrors << '\n';
         out.flush();
-        finish(kExitOk);
+        if (next == plans->size()) {
+            finish(kExitOk);
+            return;
+        }
+        err << "at the mouth: press Enter to retreat\n";
+        err.flush();
+        continueKey = std::make_unique<QSocketNotifier>(STDIN_FILENO, QSocketNotifier::Read);
+        QObject::connect(continueKey.get(), &QSocketNotifier::activated, [&] {
+            char line[256];
+            [[maybe_unused]] const auto read = ::read(STDIN_FILENO, line, sizeof line); // a line, or EOF
+            continueKey->setEnabled(false);
+            if (!robot.execute((*plans)[next++]))
+                finish(kExitBadInput);
+        });
     });
     const SigintStop sigint([&] {
         interrupted = true;

@@ -6,6 +6,7 @@
 #include "common/types.h"
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,16 @@ struct ExecutablePlan
 
 //! A single-segment trajectory as a plan with one phase named `phase`.
 ExecutablePlan toExecutablePlan(const Trajectory &trajectory, const std::string &phase = "move");
+
+//! A copy of any plan with durationS(), at(tS) and phaseAt(tS) (e.g. a feeding cycle's
+//! JointPlan), shared by the closures so the plan outlives its caller.
+template <typename Plan>
+ExecutablePlan sharedExecutablePlan(const Plan &plan)
+{
+    auto shared = std::make_shared<const Plan>(plan);
+    return ExecutablePlan{plan.durationS(), [shared](double tS) { return shared->at(tS); },
+                          [shared](double tS) { return shared->phaseAt(tS); }};
+}
 
 //! Positions at k · periodS for k = 0, 1, ... while k · periodS < durationS, then the
 //! position at durationS itself [deg]: setpoint k is played at servo tick k.

@@ -6,17 +6,6 @@
 
 namespace spoonbot::session {
 
-namespace {
-
-ExecutablePlan toExecutable(const JointPlan &plan)
-{
-    auto shared = std::make_shared<const JointPlan>(plan);
-    return ExecutablePlan{plan.durationS(), [shared](double tS) { return shared->at(tS); },
-                          [shared](double tS) { return shared->phaseAt(tS); }};
-}
-
-} // namespace
-
 FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, QObject *parent)
     : QObject(parent)
     , m_link(link)
@@ -142,7 +131,7 @@ Status FeedingSession::feed(int bowl)
 
 Status FeedingSession::run(const JointPlan &plan, Activity activity)
 {
-    if (Status s = m_link.execute(toExecutable(plan)); !s)
+    if (Status s = m_link.execute(sharedExecutablePlan(plan)); !s)
         return s;
     m_activity = activity;
     m_planEndDeg = plan.at(plan.durationS()).q;

@@ -1,6 +1,7 @@
 # Tests that run the built command-line tool.
 spoonbot_add_qtest(NAME tst_cli SOURCES tst_cli.cpp LIBS Qt6::Core LABELS cli)
-target_compile_definitions(tst_cli PRIVATE SPOONBOT_CLI_PATH="$<TARGET_FILE:spoonbot-cli>")
+target_compile_definitions(tst_cli PRIVATE SPOONBOT_CLI_PATH="$<TARGET_FILE:spoonbot-cli>"
+                                           SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tst_cli spoonbot-cli)
 spoonbot_add_qtest(NAME tst_cli_cycle SOURCES tst_cli_cycle.cpp LIBS Qt6::Core LABELS cli)
 target_compile_definitions(tst_cli_cycle PRIVATE SPOONBOT_CLI_PATH="$<TARGET_FILE:spoonbot-cli>"

@@ -196,6 +196,33 @@ private slots:
         QVERIFY(text.out.contains("37.005"));
     }
 
+    void runExecutesOnTheSimulatedRobot_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<double>("durationS");
+        QTest::newRow("move") << QStringList{QStringLiteral("--from"), QStringLiteral("90,90,0,0,-90"), QStringLiteral("--to"),
+                                             QStringLiteral("80,100,-10,0,-80"), QStringLiteral("--duration"), QStringLiteral("1")}
+                              << 1.0;
+        QTest::newRow("cycle") << QStringList{QStringLiteral("--cycle"), QStringLiteral(SPOONBOT_SOURCE_DIR "/resources/poses/example-poses.json"),
+                                              QStringLiteral("--preset"), QStringLiteral("fast")}
+                               << -1.0;
+    }
+
+    void runExecutesOnTheSimulatedRobot()
+    {
+        QFETCH(QStringList, arguments);
+        QFETCH(double, durationS);
+        const Run run = runCli(QStringList{QStringLiteral("run"), QStringLiteral("--port"), QStringLiteral("sim")} + arguments);
+        QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+        QVERIFY(run.err.contains(QStringLiteral("connected to Simulated robot")));
+        QVERIFY(run.err.contains(QStringLiteral("100.0 %")));
+        QVERIFY(run.out.contains("underruns: 0\n"));
+        QVERIFY(run.out.contains("crc_errors: 0\n"));
+        QVERIFY(run.out.contains("max_tracking_error_deg: 0.000"));
+        if (durationS > 0)
+            QVERIFY(run.out.contains(QByteArray("duration_s: ") + QByteArray::number(durationS, 'f', 3)));
+    }
+
     void badInputExitsTwoAndNamesTheField_data()
     {
         QTest::addColumn<QStringList>("arguments");
