@@ -5,7 +5,6 @@
 #include "jsonout.h"
 #include "moveoptions.h"
 #include "options.h"
-#include "robotoption.h"
 
 
 #include <QTextStream>
@@ -20,14 +19,9 @@ int runCoeffs(const QStringList &arguments)
     parser.addOption({QStringLiteral("profile"), QStringLiteral("A polynomial profile: linear|parabolic|cubic|quintic|septic|nonic|poly:N"),
                       QStringLiteral("name"), QStringLiteral("septic")});
     addMoveOptions(parser);
-    addRobotOption(parser);
-    addFormatOption(parser, formats);
-    if (const auto exit = parseArguments(parser, arguments))
+    Format format = Format::Text;
+    if (const auto exit = parseCommand(parser, arguments, formats, format))
         return *exit;
-
-    const auto format = formatOption(parser, formats);
-    if (!format)
-        return failInput(format.error());
     const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")));
     if (!trajectory)
         return failInput(trajectory.error());
@@ -41,7 +35,7 @@ int runCoeffs(const QStringList &arguments)
     }
 
     QTextStream out(stdout);
-    if (*format == Format::Json) {
+    if (format == Format::Json) {
         QJsonArray joints;
         for (int joint = 0; joint < kJointCount; ++joint)
             joints.append(QJsonObject{{QStringLiteral("joint"), joint + 1},
@@ -51,7 +45,7 @@ int runCoeffs(const QStringList &arguments)
                    {QStringLiteral("joints"), joints}});
         return kExitOk;
     }
-    if (*format == Format::Csv) {
+    if (format == Format::Csv) {
         out << "joint";
         for (Eigen::Index k = 0; k < perJoint.front().size(); ++k)
             out << ",c" << k;

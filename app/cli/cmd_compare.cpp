@@ -5,7 +5,6 @@
 #include "jsonout.h"
 #include "moveoptions.h"
 #include "options.h"
-#include "robotoption.h"
 
 #include "trajectory/metrics.h"
 
@@ -101,14 +100,9 @@ int runCompare(const QStringList &arguments)
     parser.addOption({QStringLiteral("profiles"), QStringLiteral("Comma-separated profile names."), QStringLiteral("names"),
                       QStringLiteral("parabolic,cubic,septic,nonic")});
     addMoveOptions(parser);
-    addRobotOption(parser);
-    addFormatOption(parser, formats);
-    if (const auto exit = parseArguments(parser, arguments))
+    Format format = Format::Text;
+    if (const auto exit = parseCommand(parser, arguments, formats, format))
         return *exit;
-
-    const auto format = formatOption(parser, formats);
-    if (!format)
-        return failInput(format.error());
     std::vector<Row> rows;
     for (const QString &name : parser.value(QStringLiteral("profiles")).split(QLatin1Char(','))) {
         const auto trajectory = planFromOptions(parser, name.trimmed());
@@ -117,10 +111,10 @@ int runCompare(const QStringList &arguments)
         rows.push_back({QString::fromStdString(toString(trajectory->input().profile)), trajectory->durationS(),
                         computeMetrics(*trajectory)});
     }
-    if (*format == Format::Json)
+    if (format == Format::Json)
         printJsonRows(rows);
     else
-        printTable(rows, *format == Format::Csv);
+        printTable(rows, format == Format::Csv);
     return kExitOk;
 }
 

@@ -21,14 +21,9 @@ int runCycle(const QStringList &arguments)
     addCycleOptions(parser, QStringLiteral("poses"));
     parser.addOption({QStringLiteral("profile"), QStringLiteral("Profile of the lines and stop-mode legs."), QStringLiteral("name")});
     parser.addOption({QStringLiteral("rate"), QStringLiteral("Sampling rate [Hz]."), QStringLiteral("Hz"), QStringLiteral("50")});
-    addRobotOption(parser);
-    addFormatOption(parser, formats);
-    if (const auto exit = parseArguments(parser, arguments))
+    Format format = Format::Text;
+    if (const auto exit = parseCommand(parser, arguments, formats, format))
         return *exit;
-
-    const auto format = formatOption(parser, formats);
-    if (!format)
-        return failInput(format.error());
     const auto model = robotFromOptions(parser);
     if (!model)
         return failInput(model.error());
@@ -51,7 +46,7 @@ int runCycle(const QStringList &arguments)
     const auto samples = plan.sample(*rate);
     if (!samples)
         return failInput(samples.error());
-    if (*format == Format::Csv) {
+    if (format == Format::Csv) {
         printPlanCsv(plan, *samples);
         return kExitOk;
     }

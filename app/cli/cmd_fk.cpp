@@ -16,14 +16,9 @@ int runFk(const QStringList &arguments)
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Spoon tip position [mm], rotation and pitch [deg] for joint angles [deg]."));
     parser.addOption({QStringLiteral("joints"), QStringLiteral("Five joint angles [deg]."), QStringLiteral("J1,...,J5")});
-    addRobotOption(parser);
-    addFormatOption(parser, {QStringLiteral("text"), QStringLiteral("json")});
-    if (const auto exit = parseArguments(parser, arguments))
+    Format format = Format::Text;
+    if (const auto exit = parseCommand(parser, arguments, {QStringLiteral("text"), QStringLiteral("json")}, format))
         return *exit;
-
-    const auto format = formatOption(parser, {QStringLiteral("text"), QStringLiteral("json")});
-    if (!format)
-        return failInput(format.error());
     if (!parser.isSet(QStringLiteral("joints")))
         return failInput(QStringLiteral("--joints is required (five angles in deg)"));
     const auto joints = parseJointList(parser.value(QStringLiteral("joints")), QStringLiteral("joints"), QStringLiteral("deg"));
@@ -35,7 +30,7 @@ int runFk(const QStringList &arguments)
 
     const SpoonPose pose = FkSolverDh(*model).jntToSpoon(*joints);
     const Eigen::Matrix3d rotation = pose.T_base_tool.rotation();
-    if (*format == Format::Json) {
+    if (format == Format::Json) {
         QJsonArray rows;
         for (int r = 0; r < 3; ++r)
             rows.append(toJsonArray(Eigen::Vector3d(rotation.row(r).transpose())));

@@ -18,14 +18,9 @@ int runIk(const QStringList &arguments)
     parser.addOption({QStringLiteral("position"), QStringLiteral("Spoon tip in the base frame [mm]."), QStringLiteral("X,Y,Z")});
     parser.addOption({QStringLiteral("pitch"), QStringLiteral("Spoon handle above horizontal [deg] (0 = level)."), QStringLiteral("deg"), QStringLiteral("0")});
     parser.addOption({QStringLiteral("seed"), QStringLiteral("Prefer the solution nearest these angles [deg]."), QStringLiteral("J1,...,J5")});
-    addRobotOption(parser);
-    addFormatOption(parser, {QStringLiteral("text"), QStringLiteral("json")});
-    if (const auto exit = parseArguments(parser, arguments))
+    Format format = Format::Text;
+    if (const auto exit = parseCommand(parser, arguments, {QStringLiteral("text"), QStringLiteral("json")}, format))
         return *exit;
-
-    const auto format = formatOption(parser, {QStringLiteral("text"), QStringLiteral("json")});
-    if (!format)
-        return failInput(format.error());
     if (!parser.isSet(QStringLiteral("position")))
         return failInput(QStringLiteral("--position is required (X,Y,Z in mm)"));
     const auto position = parseNumberList(parser.value(QStringLiteral("position")), QStringLiteral("position"), QStringLiteral("mm"));
@@ -53,7 +48,7 @@ int runIk(const QStringList &arguments)
     if (!joints)
         return failInput(joints.error());
     const IkDiagnostics &diagnostics = solver.diagnostics();
-    if (*format == Format::Json) {
+    if (format == Format::Json) {
         printJson({{QStringLiteral("joints_deg"), toJsonArray(*joints)},
                    {QStringLiteral("residual_mm"), diagnostics.residualMm},
                    {QStringLiteral("residual_pitch_deg"), diagnostics.residualPitchDeg},

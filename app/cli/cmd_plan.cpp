@@ -4,7 +4,6 @@
 #include "jsonout.h"
 #include "moveoptions.h"
 #include "options.h"
-#include "robotoption.h"
 
 #include "trajectory/metrics.h"
 
@@ -117,14 +116,9 @@ int runPlan(const QStringList &arguments)
     addMoveOptions(parser);
     parser.addOption({QStringLiteral("rate"), QStringLiteral("Sampling rate [Hz] (default 50)."), QStringLiteral("Hz"), QStringLiteral("50")});
     parser.addOption({QStringLiteral("at"), QStringLiteral("Sample at these times [s] instead."), QStringLiteral("T1,T2,...")});
-    addRobotOption(parser);
-    addFormatOption(parser, kFormats);
-    if (const auto exit = parseArguments(parser, arguments))
+    Format format = Format::Text;
+    if (const auto exit = parseCommand(parser, arguments, kFormats, format))
         return *exit;
-
-    const auto format = formatOption(parser, kFormats);
-    if (!format)
-        return failInput(format.error());
     const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")));
     if (!trajectory)
         return failInput(trajectory.error());
@@ -133,7 +127,7 @@ int runPlan(const QStringList &arguments)
         return failInput(samples.error());
     const TrajectoryMetrics metrics = computeMetrics(*trajectory);
 
-    switch (*format) {
+    switch (format) {
     case Format::Csv: printCsv(*samples); break;
     case Format::Json: printJson(toJson(*trajectory, *samples, metrics)); break;
     case Format::Text: printText(*trajectory, *samples, metrics); break;

@@ -25,14 +25,9 @@ int runVia(const QStringList &arguments)
     parser.addOption({QStringLiteral("times"), QStringLiteral("Segment durations T1,T2,... [s]; omitted = from the limits."),
                       QStringLiteral("list")});
     parser.addOption({QStringLiteral("rate"), QStringLiteral("Sampling rate [Hz]."), QStringLiteral("Hz"), QStringLiteral("50")});
-    addRobotOption(parser);
-    addFormatOption(parser, formats);
-    if (const auto exit = parseArguments(parser, arguments))
+    Format format = Format::Text;
+    if (const auto exit = parseCommand(parser, arguments, formats, format))
         return *exit;
-
-    const auto format = formatOption(parser, formats);
-    if (!format)
-        return failInput(format.error());
     const auto model = robotFromOptions(parser);
     if (!model)
         return failInput(model.error());
@@ -71,7 +66,7 @@ int runVia(const QStringList &arguments)
     const auto samples = plan->sample(*rate);
     if (!samples)
         return failInput(samples.error());
-    if (*format == Format::Csv) {
+    if (format == Format::Csv) {
         printPlanCsv(*plan, *samples);
         return kExitOk;
     }

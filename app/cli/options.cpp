@@ -1,6 +1,7 @@
 #include "options.h"
 
 #include "command.h"
+#include "robotoption.h"
 
 #include <QTextStream>
 
@@ -96,6 +97,20 @@ std::optional<int> parseArguments(QCommandLineParser &parser, const QStringList 
     }
     if (!parser.positionalArguments().isEmpty())
         return failInput(QStringLiteral("unexpected argument '%1'").arg(parser.positionalArguments().first()));
+    return std::nullopt;
+}
+
+std::optional<int> parseCommand(QCommandLineParser &parser, const QStringList &arguments,
+                                const QStringList &formats, Format &format)
+{
+    addRobotOption(parser);
+    addFormatOption(parser, formats);
+    if (const auto exit = parseArguments(parser, arguments))
+        return exit;
+    const auto parsed = formatOption(parser, formats);
+    if (!parsed)
+        return failInput(parsed.error());
+    format = *parsed;
     return std::nullopt;
 }
 

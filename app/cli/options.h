@@ -30,6 +30,12 @@ Result<double> parseNumber(const QString &text, const QString &option, const QSt
 //! (kExitOk after printing --help, kExitBadInput after printing a parse error).
 std::optional<int> parseArguments(QCommandLineParser &parser, const QStringList &arguments);
 
+//! What most subcommands share: adds --robot, --format (`formats`, the first is the default)
+//! and --help, then parses. Returns std::nullopt with `format` set to go on, or the exit code
+//! to return at once.
+std::optional<int> parseCommand(QCommandLineParser &parser, const QStringList &arguments,
+                                const QStringList &formats, Format &format);
+
 //! Prints "spoonbot-cli: <message>" to stderr and returns kExitBadInput.
 int failInput(const QString &message);
 int failInput(const Error &error);
