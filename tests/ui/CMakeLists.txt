@@ -8,4 +8,5 @@ endif()
 
 # 3D view (UI-3)
 spoonbot_add_qtest(NAME tst_view3d_camera SOURCES tst_view3d_camera.cpp LIBS spoonbot::ui PROPERTY)
-spoonbot_add_qtest(NAME tst_view3d SOURCES tst_view3d.cpp LIBS spoonbot::ui)
+spoonbot_add_qtest(NAME tst_view3d SOURCES tst_view3d.cpp LIBS spoonbot::ui LABELS ui)
+spoonbot_add_qtest(NAME tst_view3d_playback SOURCES tst_view3d_playback.cpp LIBS spoonbot::ui LABELS ui)
