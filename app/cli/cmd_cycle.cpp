@@ -7,9 +7,7 @@
 #include "planoutput.h"
 #include "robotoption.h"
 
-
 namespace spoonbot::cli {
-
 
 int runCycle(const QStringList &arguments)
 {

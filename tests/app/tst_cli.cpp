@@ -1,30 +1,17 @@
 // Runs the built spoonbot-cli and checks its outputs, formats and exit codes.
 
+#include "clirun.h"
 #include "common/testmain.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QtTest/QTest>
 
 namespace {
 
-struct Run
-{
-    int exitCode = -1;
-    QByteArray out;
-    QString err;
-};
-
-Run runCli(const QStringList &arguments)
-{
-    QProcess process;
-    process.start(QStringLiteral(SPOONBOT_CLI_PATH), arguments);
-    if (!process.waitForFinished(60000))
-        qFatal("spoonbot-cli did not finish");
-    return {process.exitCode(), process.readAllStandardOutput(), QString::fromUtf8(process.readAllStandardError())};
-}
+using spoonbot::test::runCli;
+using Run = spoonbot::test::CliRun;
 
 QJsonObject runJson(const QStringList &arguments)
 {

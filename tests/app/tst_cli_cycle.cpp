@@ -1,33 +1,17 @@
 // spoonbot-cli cycle and via, run as a process: JSON values and exit codes.
 
+#include "clirun.h"
 #include "common/testmain.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QtTest/QTest>
 
 namespace {
 
-struct Run
-{
-    int exitCode = -1;
-    QJsonObject json;
-    QString stderrText;
-};
-
-Run runCli(const QStringList &arguments)
-{
-    QProcess p;
-    p.start(QStringLiteral(SPOONBOT_CLI_PATH), arguments);
-    p.waitForFinished(120000);
-    Run r;
-    r.exitCode = p.exitCode();
-    r.json = QJsonDocument::fromJson(p.readAllStandardOutput()).object();
-    r.stderrText = QString::fromUtf8(p.readAllStandardError());
-    return r;
-}
+using spoonbot::test::runCli;
+using Run = spoonbot::test::CliRun;
 
 const QString kExample = QStringLiteral(SPOONBOT_SOURCE_DIR "/resources/poses/example-poses.json");
 
@@ -42,8 +26,8 @@ private slots:
     {
         const Run r = runCli({"cycle", "--poses", kExample, "--preset", "gentle", "--mode", "smooth", "--rate", "50",
                               "--format", "json"});
-        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
-        const QJsonObject metrics = r.json.value("metrics").toObject();
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        const QJsonObject metrics = r.json().value("metrics").toObject();
         QVERIFY(metrics.value("max_spill_angle_deg").toDouble(99) <= 10.0);
         QVERIFY(metrics.value("max_tilt_deg").toDouble(99) <= 5.0);
         QVERIFY(metrics.value("max_velocity_jump").toDouble(99) < 1e-6);
@@ -55,14 +39,14 @@ private slots:
         double sum = 0.0;
         for (const QJsonValue &d : durations)
             sum += d.toDouble();
-        QVERIFY(std::abs(sum - r.json.value("duration_s").toDouble()) < 1e-9);
+        QVERIFY(std::abs(sum - r.json().value("duration_s").toDouble()) < 1e-9);
 
-        const QJsonArray samples = r.json.value("samples").toArray();
+        const QJsonArray samples = r.json().value("samples").toArray();
         QVERIFY(samples.size() > 50 * 8);
         QCOMPARE(samples.first().toObject().value("phase").toString(), QStringLiteral("to_bowl"));
         QCOMPARE(samples.last().toObject().value("phase").toString(), QStringLiteral("return"));
         QCOMPARE(samples.first().toObject().value("q").toArray().size(), 5);
-        QVERIFY(!r.json.contains("hold_at_s"));
+        QVERIFY(!r.json().contains("hold_at_s"));
     }
 
     void viaSmoothPassesTheWaypoints()
@@ -70,23 +54,23 @@ private slots:
         const Run r = runCli({"via", "--profile", "quintic", "--mode", "smooth", "--waypoints",
                               "0,90,0,0,-90;30,100,-30,10,-60;0,76,-69,-6,0", "--times", "1.5,2.5", "--rate", "100",
                               "--format", "json"});
-        QVERIFY2(r.exitCode == 0, qPrintable(r.stderrText));
-        QCOMPARE(r.json.value("duration_s").toDouble(), 4.0);
-        const QJsonArray samples = r.json.value("samples").toArray();
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QCOMPARE(r.json().value("duration_s").toDouble(), 4.0);
+        const QJsonArray samples = r.json().value("samples").toArray();
         QCOMPARE(samples.size(), 401);
         const QJsonObject atVia = samples.at(150).toObject();
         QCOMPARE(atVia.value("t").toDouble(), 1.5);
         QCOMPARE(atVia.value("phase").toString(), QStringLiteral("segment_2"));
         QVERIFY(std::abs(atVia.value("q").toArray().at(0).toDouble() - 30.0) < 1e-9);
         QVERIFY(std::abs(atVia.value("v").toArray().at(2).toDouble()) > 1.0);
-        QVERIFY(r.json.value("metrics").toObject().value("max_velocity_jump").toDouble(99) < 1e-6);
+        QVERIFY(r.json().value("metrics").toObject().value("max_velocity_jump").toDouble(99) < 1e-6);
     }
 
     void badInputExitsTwoWithTheReason_data()
     {
         QTest::addColumn<QStringList>("arguments");
         QTest::addColumn<QString>("needle");
-        QTest::newRow("missing poses file") << QStringList{"cycle", "--poses", "/nonexistent.json", "--format", "json"}
+        QTest::newRow("missing poses file") << QStringList{"cycle", "--poses", "/nonexistent.json()", "--format", "json"}
                                             << "cannot read";
         QTest::newRow("unknown preset") << QStringList{"cycle", "--poses", kExample, "--preset", "turbo"} << "turbo";
         QTest::newRow("no such bowl") << QStringList{"cycle", "--poses", kExample, "--bowl", "4"} << "bowl 5 does not exist";
@@ -102,7 +86,7 @@ private slots:
         QFETCH(QString, needle);
         const Run r = runCli(arguments);
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.stderrText.contains(needle), qPrintable(r.stderrText));
+        QVERIFY2(r.err.contains(needle), qPrintable(r.err));
     }
 };
 
