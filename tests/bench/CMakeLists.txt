@@ -7,3 +7,8 @@ add_executable(spoonbot-bench
 )
 target_link_libraries(spoonbot-bench PRIVATE spoonbot::core)
 spoonbot_set_warnings(spoonbot-bench)
+if(SPOONBOT_BUILD_GUI)
+    target_sources(spoonbot-bench PRIVATE bench_view3d.cpp bench_view3d.h)
+    target_link_libraries(spoonbot-bench PRIVATE spoonbot::ui)
+    target_compile_definitions(spoonbot-bench PRIVATE SPOONBOT_BENCH_GUI)
+endif()
