@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace spoonbot {
 
@@ -16,6 +17,7 @@ constexpr double kTwoPi = 2.0 * kPi;
 constexpr double kDegenerateMm2 = 1e-9; //!< [mm^2] wrist on the joint-2 axis: lambda is free
 constexpr double kRootToleranceRad = 1e-12;
 constexpr double kEndNudgeRad = 1e-9;
+constexpr double kCostTolerance = 1e-15; //!< [1] a refined minimum may sit this far above the true one
 constexpr int kMaxRootIterations = 60;
 constexpr int kMaxIslandIterations = 40; //!< golden steps: a 15 deg bracket down to ~1e-6 deg
 //! Near a reach end d cost / d lambda is dominated by the two-link singularity, so an end
@@ -205,8 +207,19 @@ PlanarSample IkSolverSpoonSearch::boundary(const Step &at, const PlanarSample &i
 PlanarSample IkSolverSpoonSearch::stationary(const Step &at, const PlanarSample &a, const PlanarSample &b)
 {
     int unused = 0;
-    const double lambda = refineRoot([&](double l) { return evaluate(at, l).dCost; }, a.lambdaRad, a.dCost,
-                                     b.lambdaRad, b.dCost, kRootToleranceRad, kMaxRootIterations, unused);
+    // Past a lower limit a joint wraps by a full turn, so the cost is smooth only where feasible:
+    // an infeasible step stops the cubic search and the slope's sign change is refined instead.
+    bool smooth = true;
+    auto costAndSlope = [&](double l) {
+        const PlanarSample s = evaluate(at, l);
+        smooth = smooth && s.feasible();
+        return std::pair{s.cost, smooth ? s.dCost : std::numeric_limits<double>::quiet_NaN()};
+    };
+    double lambda = minimizeCubic(costAndSlope, a.lambdaRad, a.cost, a.dCost, b.lambdaRad, b.cost, b.dCost,
+                                  kRootToleranceRad, kCostTolerance, kMaxRootIterations, unused);
+    if (!smooth)
+        lambda = refineRoot([&](double l) { return evaluate(at, l).dCost; }, a.lambdaRad, a.dCost, b.lambdaRad,
+                            b.dCost, kRootToleranceRad, kMaxRootIterations, unused);
     return evaluate(at, lambda);
 }
 
