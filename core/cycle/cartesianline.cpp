@@ -54,14 +54,15 @@ Result<std::vector<JointVector>> CartesianLinePlanner::solveNodes(const Cartesia
     for (int k = 1; k <= intervals; ++k) {
         const double sMm = lengthMm * k / intervals;
         const SpoonTarget target{start.tipMm + sMm * direction, start.pitchDeg};
-        const std::string where = "at s = " + formatNumber(sMm, 6) + " mm " + point(target.tipMm);
+        // Built only for an error: formatting costs more than a node's IK.
+        const auto where = [&] { return "at s = " + formatNumber(sMm, 6) + " mm " + point(target.tipMm); };
         Result<JointVector> q = m_ik.cartToJnt(target, nodes.back());
         if (!q)
-            return lineError(in, q.error(), where);
+            return lineError(in, q.error(), where());
         m_lastFallbacks += m_ik.lastUsedFallback() ? 1 : 0;
         const double step = (*q - nodes.back()).cwiseAbs().maxCoeff();
         if (step > kMaxNodeStepDeg) {
-            return Error{ErrorCode::Infeasible, in.name + " " + where + ": inverse kinematics jumps "
+            return Error{ErrorCode::Infeasible, in.name + " " + where() + ": inverse kinematics jumps "
                                                     + formatNumber(step, 6) + " deg to another branch; limit is "
                                                     + formatNumber(kMaxNodeStepDeg, 6) + " deg per node"};
         }
@@ -72,7 +73,7 @@ Result<std::vector<JointVector>> CartesianLinePlanner::solveNodes(const Cartesia
         const double smallest = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(
                                                             JJt, Eigen::EigenvaluesOnly).eigenvalues()[0]));
         if (smallest < kMinSingularValueMm) {
-            return Error{ErrorCode::Singular, in.name + " " + where + ": the arm is near a singular configuration "
+            return Error{ErrorCode::Singular, in.name + " " + where() + ": the arm is near a singular configuration "
                                                   "(smallest task singular value " + formatNumber(smallest, 6)
                                                   + " mm/rad; at least " + formatNumber(kMinSingularValueMm, 6)
                                                   + " mm/rad needed)"};

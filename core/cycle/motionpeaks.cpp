@@ -1,5 +1,6 @@
 #include "cycle/motionpeaks.h"
 
+#include "cycle/polynomialroots.h"
 #include "trajectory/peaksearch.h"
 
 #include <cmath>
@@ -25,6 +26,71 @@ JointSample jointOf(const JointState &s, int joint)
     return JointSample{s.q[joint], s.v[joint], s.a[joint], s.j[joint]};
 }
 
+//! Largest of sign * p at 0, 1 and the candidates, scaled by `unit`, as a peak in local time.
+Peak largestOf(const SmallPolynomial &p, const RootList &candidates, double sign, double unit, double durationS)
+{
+    Peak best{sign * p.at(0.0), 0.0};
+    const auto consider = [&](double tau) {
+        const double value = sign * p.at(tau);
+        if (value > best.value)
+            best = Peak{value, tau * durationS};
+    };
+    consider(1.0);
+    for (int i = 0; i < candidates.count; ++i)
+        consider(candidates.x[static_cast<std::size_t>(i)]);
+    best.value *= unit;
+    return best;
+}
+
+//! Peak of |p| from the peaks of p and -p.
+Peak largestMagnitude(const SmallPolynomial &p, const RootList &candidates, double unit, double durationS)
+{
+    const Peak high = largestOf(p, candidates, 1.0, unit, durationS);
+    const Peak low = largestOf(p, candidates, -1.0, unit, durationS);
+    return high.value >= low.value ? high : low;
+}
+
+//! Exact peaks of a quintic: every extremum of q, v, a, j lies at an end or at a root of the
+//! next derivative, and those roots follow down the derivative chain (polynomialroots.h).
+MotionPeaks quinticPeaks(const QuinticPiece &piece)
+{
+    const double durationS = piece.durationS();
+    const double inv = 1.0 / durationS;
+    MotionPeaks peaks;
+    for (int joint = 0; joint < kJointCount; ++joint) {
+        SmallPolynomial dq; // dq/dtau, a quartic
+        dq.degree = 4;
+        for (int k = 1; k <= 5; ++k)
+            dq.c[static_cast<std::size_t>(k - 1)] = k * piece.coefficient(k, joint);
+        const SmallPolynomial d2q = dq.derivative();
+        const SmallPolynomial d3q = d2q.derivative();
+        const SmallPolynomial d4q = d3q.derivative();
+        const RootList none;
+        const RootList r4 = rootsInUnitInterval(d4q, none);
+        const RootList r3 = rootsInUnitInterval(d3q, r4);
+        const RootList r2 = rootsInUnitInterval(d2q, r3);
+        const RootList r1 = rootsInUnitInterval(dq, r2);
+        const auto u = static_cast<std::size_t>(joint);
+        peaks.highest[u] = Peak{-INFINITY, 0.0};
+        peaks.lowest[u] = Peak{INFINITY, 0.0};
+        const auto position = [&](double tau) {
+            const double value = piece.jointAt(joint, tau * durationS).qDeg;
+            if (value > peaks.highest[u].value)
+                peaks.highest[u] = Peak{value, tau * durationS};
+            if (value < peaks.lowest[u].value)
+                peaks.lowest[u] = Peak{value, tau * durationS};
+        };
+        position(0.0);
+        position(1.0);
+        for (int i = 0; i < r1.count; ++i)
+            position(r1.x[static_cast<std::size_t>(i)]);
+        peaks.velocity[u] = largestMagnitude(dq, r2, inv, durationS);
+        peaks.acceleration[u] = largestMagnitude(d2q, r3, inv * inv, durationS);
+        peaks.jerk[u] = largestMagnitude(d3q, r4, inv * inv * inv, durationS);
+    }
+    return peaks;
+}
+
 } // namespace
 
 MotionPeaks scanMotionPeaks(const SegmentMotion &motion)
@@ -36,6 +102,8 @@ MotionPeaks scanMotionPeaks(const SegmentMotion &motion)
 
 MotionPeaks scanMotionPeaks(const SegmentMotion &motion, const PeakThresholds &refineAbove)
 {
+    if (const auto *quintic = std::get_if<QuinticPiece>(&motion))
+        return quinticPeaks(*quintic);
     constexpr int n = kPeakIntervals;
     const double durationS = motionDurationS(motion);
     const double step = durationS / n;

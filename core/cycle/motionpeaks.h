@@ -1,7 +1,8 @@
 #pragma once
-// Peaks of every joint quantity over one segment motion: sampled densely, then each sampled
-// local maximum near the best one refined by golden section (trajectory/peaksearch.h), so a
-// peak between samples is found, not missed.
+// Peaks of every joint quantity over one segment motion. A quintic piece's peaks are exact
+// (its extrema are roots of its derivative polynomials); other motions are sampled densely,
+// then each sampled local maximum near the best one is refined by golden section
+// (trajectory/peaksearch.h), so a peak between samples is found, not missed.
 
 #include "cycle/jointplan.h"
 #include "trajectory/metrics.h"
@@ -27,10 +28,11 @@ inline constexpr int kPeakQuantities = 5;
 //! Per quantity and joint: sampled local maxima below this are taken as sampled, not refined.
 using PeakThresholds = std::array<JointVector, kPeakQuantities>;
 
-//! Peaks with every candidate refined (those within 10 % of the sampled best).
+//! Peaks with every candidate refined (those within 10 % of the sampled best); exact for a
+//! quintic piece.
 MotionPeaks scanMotionPeaks(const SegmentMotion &motion);
 //! Peaks where only candidates at or above `refineAbove` are refined: cheap when a caller
-//! only needs to know whether a limit is crossed.
+//! only needs to know whether a limit is crossed. A quintic piece is always exact.
 MotionPeaks scanMotionPeaks(const SegmentMotion &motion, const PeakThresholds &refineAbove);
 
 } // namespace spoonbot

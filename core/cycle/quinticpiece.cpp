@@ -24,6 +24,15 @@ QuinticPiece::QuinticPiece(const JointState &start, const JointState &end, doubl
     m_c.row(5) = (6.0 * delta - 3.0 * v0 - 3.0 * v1 - 0.5 * a0 + 0.5 * a1).transpose();
 }
 
+QuinticPiece QuinticPiece::stretched(double k) const
+{
+    // In normalised time the path is the same polynomial; only T changes.
+    QuinticPiece out;
+    out.m_c = m_c;
+    out.m_durationS = m_durationS * k;
+    return out;
+}
+
 JointState QuinticPiece::at(double tS) const
 {
     const double tau = std::clamp(tS / m_durationS, 0.0, 1.0);

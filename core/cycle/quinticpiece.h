@@ -21,8 +21,14 @@ public:
     JointState at(double tS) const;
     //! One joint (0-based) at local time tS [s], clamped to [0, T].
     JointSample jointAt(int joint, double tS) const;
+    //! Coefficient of tau^k (k = 0..5) of one joint [deg].
+    double coefficient(int k, int joint) const { return m_c(k, joint); }
+    //! The same path run in k times the time (v / k, a / k^2, j / k^3), k > 0.
+    QuinticPiece stretched(double k) const;
 
 private:
+    QuinticPiece() = default;
+
     double m_durationS = 0.0;
     //! Row k = coefficient of tau^k for every joint [deg].
     Eigen::Matrix<double, 6, kJointCount, Eigen::RowMajor> m_c =

@@ -100,51 +100,29 @@ double loadOf(const MotionPeaks &p, const std::array<JointLimits, kJointCount> &
     return k;
 }
 
-//! The factor k >= 0 by which stretching time makes the worst rate just touch its limit:
-//! sampled first, then refined only where the load comes near the sampled worst.
+//! The factor k >= 0 by which stretching time makes the worst rate just touch its limit
+//! (the quintic peaks are exact, motionpeaks.h).
 double loadFactor(const std::vector<QuinticPiece> &pieces, const std::array<JointLimits, kJointCount> &limits)
 {
-    PeakThresholds none;
-    none.fill(JointVector::Constant(INFINITY));
-    double sampled = 0.0;
-    for (const QuinticPiece &piece : pieces)
-        sampled = std::max(sampled, loadOf(scanMotionPeaks(SegmentMotion(piece), none), limits));
-    constexpr double kNear = 0.95;
-    PeakThresholds near;
-    near.fill(JointVector::Constant(INFINITY));
-    for (int j = 0; j < kJointCount; ++j) {
-        const JointLimits &l = limits[static_cast<std::size_t>(j)];
-        const double r = kNear * sampled;
-        near[2][j] = r * l.maxVelocityDegS;
-        near[3][j] = r * r * l.maxAccelDegS2;
-        near[4][j] = r * r * r * l.maxJerkDegS3;
-    }
     double k = 0.0;
     for (const QuinticPiece &piece : pieces)
-        k = std::max(k, loadOf(scanMotionPeaks(SegmentMotion(piece), near), limits));
+        k = std::max(k, loadOf(scanMotionPeaks(SegmentMotion(piece)), limits));
     return k;
 }
 
 Result<JointPlan> planSmooth(const ViaInput &in)
 {
-    std::vector<double> durations = in.durationsS;
-    if (durations.empty()) {
-        durations = restQuinticDurationsS(in);
-        Result<std::vector<QuinticPiece>> first = minimumJerkSpline(in.waypointsDeg, durations);
-        if (!first)
-            return first.error();
-        const double k = loadFactor(*first, in.limits) * (1.0 + kTimingMargin);
-        if (k > 0.0) {
-            for (double &d : durations)
-                d *= k;
-        }
-    }
-    Result<std::vector<QuinticPiece>> pieces = minimumJerkSpline(in.waypointsDeg, durations);
+    const bool fromLimits = in.durationsS.empty();
+    Result<std::vector<QuinticPiece>> pieces =
+        minimumJerkSpline(in.waypointsDeg, fromLimits ? restQuinticDurationsS(in) : in.durationsS);
     if (!pieces)
         return pieces.error();
+    // Scaling every duration by k gives the same spline in normalised time (its knot rates
+    // scale with the durations), so the pieces are stretched instead of solved again.
+    const double k = fromLimits ? loadFactor(*pieces, in.limits) * (1.0 + kTimingMargin) : 0.0;
     JointPlan plan;
-    for (std::size_t k = 0; k < pieces->size(); ++k)
-        plan.append(phaseName(in, k), (*pieces)[k], in.carrying);
+    for (std::size_t s = 0; s < pieces->size(); ++s)
+        plan.append(phaseName(in, s), k > 0.0 ? (*pieces)[s].stretched(k) : (*pieces)[s], in.carrying);
     return plan;
 }
 
