@@ -7,6 +7,7 @@ add_library(spoonbot_session STATIC
     profilejson.cpp profilejson.h
     profilestore.cpp profilestore.h
     teachmath.cpp teachmath.h
+    telemetryrecorder.cpp telemetryrecorder.h
     userprofile.cpp userprofile.h
 )
 add_library(spoonbot::session ALIAS spoonbot_session)

@@ -9,6 +9,7 @@ AppContext::AppContext(link::TransportFactory factory, QString profileDirectory,
     , m_link(factory ? std::move(factory) : link::defaultTransportFactory(m_config.model()))
     , m_profiles(std::move(profileDirectory))
     , m_session(m_link, m_config.model())
+    , m_recorder(m_link)
 {
     connect(&m_config, &RobotConfigStore::modelChanged, this, [this] { m_session.setModel(m_config.model()); });
 }

@@ -8,6 +8,7 @@
 #include "robot/robotconfigstore.h"
 #include "session/feedingsession.h"
 #include "session/profilestore.h"
+#include "session/telemetryrecorder.h"
 
 #include <QObject>
 
@@ -27,6 +28,8 @@ public:
     link::RobotLink &link() { return m_link; }
     ProfileStore &profiles() { return m_profiles; }
     FeedingSession &session() { return m_session; }
+    //! Records the telemetry of plans run from the engineering screen.
+    TelemetryRecorder &recorder() { return m_recorder; }
 
     //! Connects to `portName` ("sim" or a device) with the current robot model.
     void connectTo(const QString &portName);
@@ -36,6 +39,7 @@ private:
     link::RobotLink m_link;
     ProfileStore m_profiles;
     FeedingSession m_session;
+    TelemetryRecorder m_recorder;
 };
 
 } // namespace spoonbot::session

@@ -59,10 +59,16 @@ private slots:
         if (dwellS == 0.0) {
             QVERIFY(bench.runUntil([&] { return session.state() == SessionState::WaitingForDone; }, kCycleBudgetMs));
             QCOMPARE(session.phase(), CaregiverPhase::Waiting);
+            // The command holds at the mouth as long as it takes; once the lagging servos have
+            // settled (on whole pulses), the spoon does not move.
+            const JointVector commanded = bench.robot->commandedDeg();
+            bench.run(500);
             const JointVector atMouth = bench.robot->actualDeg();
-            bench.run(3000); // it waits as long as it takes
+            bench.run(2500);
             QCOMPARE(session.state(), SessionState::WaitingForDone);
-            QVERIFY(maxDistanceDeg(bench.robot->actualDeg(), atMouth) < 0.01);
+            QCOMPARE(bench.robot->commandedDeg(), commanded);
+            QVERIFY2(maxDistanceDeg(bench.robot->actualDeg(), atMouth) < 0.01,
+                     qPrintable(QString::number(maxDistanceDeg(bench.robot->actualDeg(), atMouth))));
             QVERIFY(!session.feedBlockedReason(0).isEmpty());
             session.done();
         }
