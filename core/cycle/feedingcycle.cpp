@@ -3,6 +3,7 @@
 #include "common/numberformat.h"
 #include "cycle/planmetrics.h"
 
+#include <array>
 #include <cmath>
 
 namespace spoonbot {
@@ -16,29 +17,75 @@ constexpr int kTipSamples = 24;
 //! Share of g sin(max spill angle) a carrying leg may accelerate the tip with.
 constexpr double kSpillMargin = 0.9;
 
+//! The legs are timed for this share of the tip-speed cap, so the speed between the samples
+//! of tipPeaks (its estimate is off by far less) never exceeds the cap.
+constexpr double kTipSpeedMargin = 0.995;
+
 struct TipPeaks
 {
     double speedMmS = 0.0;
     double accelMmS2 = 0.0;
 };
 
-//! Tip speed and acceleration of a joint plan by differences of FK on a fine grid.
-TipPeaks tipPeaks(const JointPlan &plan, const FkSolverDh &fk)
+//! Exact tip velocity J(q) v [mm/s] of a joint state.
+Eigen::Vector3d tipVelocityMmS(const JacobianSolverDh &jacobian, const JointState &s)
+{
+    SpoonJacobian J;
+    jacobian.jntToJac(s.q, J);
+    return J.topRows<3>() * (s.v * (kPi / 180.0));
+}
+
+//! Tip speed (exact at kTipSamples + 1 times per segment, the largest refined at the vertex
+//! of the parabola through it and its neighbours) and tip acceleration (central differences
+//! of those velocities) of a joint plan.
+TipPeaks tipPeaks(const JointPlan &plan, const JacobianSolverDh &jacobian)
 {
     TipPeaks peaks;
     for (const PlanSegment &segment : plan.segments()) {
         const double h = segment.durationS / kTipSamples;
-        Eigen::Vector3d before = fk.jntToSpoon(motionAt(segment.motion, 0.0).q).tipMm;
-        Eigen::Vector3d here = fk.jntToSpoon(motionAt(segment.motion, h).q).tipMm;
-        for (int k = 2; k <= kTipSamples; ++k) {
-            const Eigen::Vector3d after = fk.jntToSpoon(motionAt(segment.motion, k * h).q).tipMm;
-            peaks.speedMmS = std::max(peaks.speedMmS, (after - before).norm() / (2.0 * h));
-            peaks.accelMmS2 = std::max(peaks.accelMmS2, (after - 2.0 * here + before).norm() / (h * h));
-            before = here;
-            here = after;
+        std::array<Eigen::Vector3d, kTipSamples + 1> v;
+        std::array<double, kTipSamples + 1> speed{};
+        int best = 0;
+        for (int k = 0; k <= kTipSamples; ++k) {
+            const auto u = static_cast<std::size_t>(k);
+            v[u] = tipVelocityMmS(jacobian, motionAt(segment.motion, k * h));
+            speed[u] = v[u].norm();
+            if (speed[u] > speed[static_cast<std::size_t>(best)])
+                best = k;
+            if (k >= 2)
+                peaks.accelMmS2 = std::max(peaks.accelMmS2, (v[u] - v[u - 2]).norm() / (2.0 * h));
+        }
+        peaks.speedMmS = std::max(peaks.speedMmS, speed[static_cast<std::size_t>(best)]);
+        if (best > 0 && best < kTipSamples) {
+            const auto u = static_cast<std::size_t>(best);
+            const double curvature = speed[u - 1] - 2.0 * speed[u] + speed[u + 1];
+            if (curvature < 0.0) {
+                const double offset = 0.5 * (speed[u - 1] - speed[u + 1]) / curvature;
+                const JointState s = motionAt(segment.motion, (best + offset) * h);
+                peaks.speedMmS = std::max(peaks.speedMmS, tipVelocityMmS(jacobian, s).norm());
+            }
         }
     }
     return peaks;
+}
+
+//! The leg run k >= 1 times slower. Quintic pieces are stretched exactly (the same path with
+//! v / k, a / k^2, j / k^3, so the limits they kept still hold and need no new check); other
+//! profiles are planned again with the longer times (and checked again by planVia).
+Result<JointPlan> slowed(const JointPlan &leg, ViaInput in, double k)
+{
+    JointPlan out;
+    for (const PlanSegment &segment : leg.segments()) {
+        const auto *quintic = std::get_if<QuinticPiece>(&segment.motion);
+        if (!quintic) {
+            in.durationsS.clear();
+            for (const PlanSegment &s : leg.segments())
+                in.durationsS.push_back(s.durationS * k);
+            return planVia(in);
+        }
+        out.append(segment.phase, quintic->stretched(k), segment.carrying);
+    }
+    return out;
 }
 
 Error prefixed(const char *what, const Error &e)
@@ -106,6 +153,7 @@ FeedingCyclePlanner::FeedingCyclePlanner(const RobotModel &model)
     : m_model(model)
     , m_lines(model)
     , m_ik(model)
+    , m_jacobian(model)
 {
 }
 
@@ -161,16 +209,15 @@ Status FeedingCyclePlanner::joints(JointPlan &plan, const char *phase, const Joi
     if (!leg)
         return prefixed(phase, leg.error());
     // A uniform time stretch k divides tip speed by k and tip acceleration by k^2.
-    const TipPeaks tip = tipPeaks(*leg, m_lines.ik().fk());
+    const TipPeaks tip = tipPeaks(*leg, m_jacobian);
     const double allowedAccelMmS2 =
         kSpillMargin * kGravityMS2 * 1000.0 * std::sin(degToRad(parameters.maxSpillAngleDeg));
-    double stretch = std::max(1.0, tip.speedMmS / speedSettings(parameters.preset).legTipSpeedMmS);
+    const double allowedSpeedMmS = kTipSpeedMargin * speedSettings(parameters.preset).legTipSpeedMmS;
+    double stretch = std::max(1.0, tip.speedMmS / allowedSpeedMmS);
     if (in.carrying)
         stretch = std::max(stretch, std::sqrt(tip.accelMmS2 / allowedAccelMmS2));
     if (stretch > 1.0) {
-        for (const PlanSegment &segment : leg->segments())
-            in.durationsS.push_back(segment.durationS * stretch);
-        leg = planVia(in);
+        leg = slowed(*leg, in, stretch);
         if (!leg)
             return prefixed(phase, leg.error());
     }

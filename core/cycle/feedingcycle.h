@@ -20,6 +20,7 @@
 #include "cycle/cartesianline.h"
 #include "cycle/cycleinput.h"
 #include "cycle/jointplan.h"
+#include "kinematics/jacobiansolverdh.h"
 #include "robot/robotmodel.h"
 
 #include <optional>
@@ -59,6 +60,7 @@ private:
     std::array<JointLimits, kJointCount> m_scaledLimits{};
     CartesianLinePlanner m_lines;
     IkSolverSpoonSearch m_ik;
+    JacobianSolverDh m_jacobian;
     JointVector m_aboveBowlDeg = JointVector::Zero();
 };
 

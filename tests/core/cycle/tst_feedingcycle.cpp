@@ -74,6 +74,12 @@ private slots:
         for (const char *carrying : {"lift", "transit", "approach"})
             QVERIFY(phase(m, carrying)->maxTiltDeg <= 5.0);
         QVERIFY2(m.maxSpillAngleDeg <= 10.0, qPrintable(QString::number(m.maxSpillAngleDeg)));
+        // The joint legs keep the preset's tip-speed cap (it once overshot 250 by 0.7 %).
+        const double capMmS = speedSettings(file.parameters.preset).legTipSpeedMmS;
+        for (const char *leg : {"to_bowl", "transit", "return"}) {
+            const double speedMmS = phase(m, leg)->maxTipSpeedMmS;
+            QVERIFY2(speedMmS <= capMmS, qPrintable(QStringLiteral("%1: %2 mm/s").arg(leg).arg(speedMmS, 0, 'g', 12)));
+        }
         // FK of the joint spline between IK nodes reads the tip speed to ~1e-4 relative.
         QVERIFY2(phase(m, "approach")->maxTipSpeedMmS <= 30.0 * (1 + 1e-3), qPrintable(QString::number(phase(m, "approach")->maxTipSpeedMmS, 'g', 12)));
         QVERIFY(phase(m, "approach")->maxTipSpeedMmS > 29.0);
