@@ -49,6 +49,32 @@ if(SPOONBOT_BUILD_GUI)
     add_custom_target(spoonbot-icons ALL DEPENDS ${spoonbot_icon_pngs})
 endif()
 
+# --- Translations ---
+# `cmake --build build --target update_translations` runs lupdate over the widgets and the
+# GUI's main() into resources/translations/ (a translator opens the .ts in Qt Linguist); the
+# build compiles them with lrelease and installs the .qm files in share/spoonbot/translations.
+find_package(Qt6 6.4 QUIET COMPONENTS LinguistTools)
+if(SPOONBOT_BUILD_GUI AND TARGET Qt6::lupdate)
+    set(SPOONBOT_TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/spoonbot_de.ts)
+    get_target_property(spoonbot_ui_dir spoonbot_ui SOURCE_DIR)
+    get_target_property(spoonbot_ui_sources spoonbot_ui SOURCES)
+    set(spoonbot_tr_sources ${PROJECT_SOURCE_DIR}/app/gui/main.cpp)
+    foreach(source IN LISTS spoonbot_ui_sources)
+        cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY ${spoonbot_ui_dir})
+        list(APPEND spoonbot_tr_sources ${source})
+    endforeach()
+    # Only our own headers: lupdate needs Q_OBJECT and tr(), not Qt's or Eigen's.
+    qt_add_lupdate(spoonbot_ui TS_FILES ${SPOONBOT_TS_FILES} SOURCES ${spoonbot_tr_sources}
+                   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/core ${spoonbot_ui_dir}
+                   OPTIONS -no-obsolete -locations relative)
+    qt_add_lrelease(spoonbot_ui TS_FILES ${SPOONBOT_TS_FILES} QM_FILES_OUTPUT_VARIABLE spoonbot_qm_files
+                    NO_TARGET_DEPENDENCY)
+    add_custom_target(spoonbot-translations ALL DEPENDS spoonbot_ui_lrelease)
+    install(FILES ${spoonbot_qm_files} DESTINATION ${SPOONBOT_DATA_DIR}/translations)
+else()
+    message(STATUS "Qt6LinguistTools (qt6-tools-dev) not found: no translation catalogue targets")
+endif()
+
 # --- Debian package (CPack DEB) ---
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME spoonbot)

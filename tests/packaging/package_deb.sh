@@ -44,8 +44,9 @@ field() { dpkg-deb -f "$deb" "$1"; }
 [ -n "$(field Maintainer)" ] || fail "no Maintainer"
 [ "$(field Description | wc -l)" -ge 3 ] || fail "Description has no long part"
 depends=$(field Depends)
+depends_names=$(sed 's/ ([^)]*)//g; s/, /\n/g' <<<"$depends")
 for package in libqt6core6 libqt6gui6 libqt6widgets6 libqt6charts6 libqt6serialport6 libqt6svg6 libc6 libstdc++6; do
-    grep -Eq "(^|, )$package( |,|$)" <<<"$depends" || fail "Depends lacks $package: $depends"
+    grep -qxF "$package" <<<"$depends_names" || fail "Depends lacks $package: $depends"
 done
 ! grep -q -- '-dev' <<<"$depends" || fail "Depends names a -dev package: $depends"
 echo "Depends: $depends"
