@@ -22,6 +22,7 @@ dpkg-deb -c "$deb" | awk '{print $NF}' | sed 's|^\./|/|' >"$work/files"
 for path in /usr/bin/spoonbot /usr/bin/spoonbot-cli \
     /usr/share/spoonbot/robots/parikh-5dof.json /usr/share/spoonbot/poses/example-poses.json \
     /usr/share/spoonbot/firmware/spoonbot-firmware.hex \
+    /usr/share/spoonbot/translations/spoonbot_de.qm \
     /usr/share/applications/invalid.example.spoonbot.desktop \
     /usr/share/metainfo/invalid.example.spoonbot.metainfo.xml \
     /usr/lib/udev/rules.d/70-spoonbot.rules \
