@@ -55,7 +55,9 @@ struct TrajectoryMetrics
     std::vector<LimitViolation> violations; //!< by joint, then quantity
 };
 
-//! Dense sampling (1024 intervals) with golden-section refinement: peaks to ~1e-10 relative.
+//! Polynomial profiles: peaks exactly at the ends and the roots of the next derivative.
+//! Other shapes: dense sampling (1024 intervals) with golden-section refinement. Peaks to
+//! ~1e-10 relative either way.
 TrajectoryMetrics computeMetrics(const Trajectory &trajectory);
 
 } // namespace spoonbot
