@@ -8,6 +8,7 @@ add_library(spoonbot_compare STATIC
     comparisonplanner.cpp comparisonplanner.h
     curveexport.cpp curveexport.h
     measuredsample.h
+    tipmotion.cpp tipmotion.h
     trackingsummary.cpp trackingsummary.h
 )
 add_library(spoonbot::compare ALIAS spoonbot_compare)

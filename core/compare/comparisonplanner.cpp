@@ -1,5 +1,7 @@
 #include "compare/comparisonplanner.h"
 
+#include "compare/tipmotion.h"
+
 #include "cycle/planmetrics.h"
 #include "cycle/viaplanner.h"
 #include "trajectory/planner.h"
@@ -28,7 +30,7 @@ void fillSeries(ComparisonCurve &curve, double durationS, const At &at)
         }
     const int last = ComparisonPlanner::kChartSamples - 1;
     for (int k = 0; k <= last; ++k) {
-        const double tS = durationS * k / last;
+        const double tS = k == last ? durationS : durationS * k / last;
         const JointState s = at(tS);
         for (int j = 0; j < kJointCount; ++j) {
             curve.series[0][j].append(QPointF(tS, s.q[j]));
@@ -100,8 +102,20 @@ ComparisonCurve ComparisonPlanner::planSingle(const ComparisonInput &input, cons
     }
     curve.metrics.violations = metrics.violations;
     markUnbounded(curve.metrics);
-    fillSeries(curve, t.durationS(), [&t](double tS) { return t.at(tS); });
-    addTaskMetrics(curve);
+    // The task-space peaks come from the chart samples: 401 over any T samples the move's
+    // shape at least as finely as 200 Hz does for T <= 2 s, and the shape scales with T.
+    const double durationS = t.durationS();
+    TipMotionScanner tip(m_model);
+    fillSeries(curve, durationS, [&](double tS) {
+        const JointState s = t.at(tS);
+        tip.add(s);
+        if (!(tS > 0.0 && tS < durationS))
+            tip.addHoldStep(curve.plan, tS);
+        return s;
+    });
+    curve.metrics.maxTipSpeedMmS = tip.peaks().maxTipSpeedMmS;
+    curve.metrics.maxTiltDeg = tip.peaks().maxTiltDeg;
+    curve.metrics.maxSpillAngleDeg = tip.peaks().maxSpillAngleDeg;
     return curve;
 }
 
@@ -152,14 +166,6 @@ ComparisonCurve ComparisonPlanner::planPath(const ComparisonInput &input,
     markUnbounded(curve.metrics);
     fillSeries(curve, durationS, [&p](double tS) { return p.at(tS); });
     return curve;
-}
-
-void ComparisonPlanner::addTaskMetrics(ComparisonCurve &curve) const
-{
-    const PlanMetrics metrics = computePlanMetrics(curve.plan, m_model, kTaskMetricsRateHz);
-    curve.metrics.maxTipSpeedMmS = metrics.maxTipSpeedMmS;
-    curve.metrics.maxTiltDeg = metrics.maxTiltDeg;
-    curve.metrics.maxSpillAngleDeg = metrics.maxSpillAngleDeg;
 }
 
 } // namespace spoonbot

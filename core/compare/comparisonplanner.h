@@ -21,13 +21,13 @@ public:
 
     //! Chart samples per curve over [0, T] [count]: dense enough for jerk steps to show.
     static constexpr int kChartSamples = 401;
-    //! Sampling of tip speed, tilt and spill [Hz]: interactive, peaks within ~1 %.
+    //! Sampling of tip speed, tilt and spill on a via path [Hz]: interactive, peaks within
+    //! ~1 %. A single move takes them at its chart samples instead (compare/tipmotion.h).
     static constexpr double kTaskMetricsRateHz = 200.0;
 
 private:
     ComparisonCurve planSingle(const ComparisonInput &input, const ProfileSpec &profile) const;
     ComparisonCurve planPath(const ComparisonInput &input, const std::optional<ProfileSpec> &profile) const;
-    void addTaskMetrics(ComparisonCurve &curve) const;
 
     RobotModel m_model;
 };
