@@ -151,7 +151,8 @@ void FirmwareFlasher::start(const FlashRequest &request)
         return;
     }
     m_process.start(avrdudePath, avrdudeArguments(m_portPath, m_hexPath));
-    m_timeout.start(m_timeoutMs);
+    if (isRunning()) // not when it failed to start (already reported)
+        m_timeout.start(m_timeoutMs);
 }
 
 void FirmwareFlasher::cancel()
