@@ -7,7 +7,9 @@ set(spoonbot_ui_shell_sources
     caregiver/caregiverscreen.cpp caregiver/caregiverscreen.h
     caregiver/switchinput.cpp caregiver/switchinput.h
     teach/jogpanel.cpp teach/jogpanel.h
+    teach/profilebar.cpp teach/profilebar.h
     teach/teachscreen.cpp teach/teachscreen.h
+    settings/modeltable.cpp settings/modeltable.h
     settings/settingsscreen.cpp settings/settingsscreen.h
 )
 

@@ -2,43 +2,20 @@
 
 #include "link/portdiscovery.h"
 #include "robot/robotconfig.h"
+#include "settings/modeltable.h"
 
 #include <QComboBox>
 #include <QDir>
 #include <QFileInfo>
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
-#include <QTableWidget>
 #include <QVBoxLayout>
 
 namespace spoonbot {
-
-namespace {
-
-//! The editable columns: a joint's limits and servo calibration, with their units.
-struct Column
-{
-    const char *title;
-    double JointLimits::*limit;
-    double ServoCalibration::*servo;
-};
-
-const Column kColumns[] = {
-    {QT_TRANSLATE_NOOP("SettingsScreen", "Min [°]"), &JointLimits::minDeg, nullptr},
-    {QT_TRANSLATE_NOOP("SettingsScreen", "Max [°]"), &JointLimits::maxDeg, nullptr},
-    {QT_TRANSLATE_NOOP("SettingsScreen", "Velocity [°/s]"), &JointLimits::maxVelocityDegS, nullptr},
-    {QT_TRANSLATE_NOOP("SettingsScreen", "Acceleration [°/s²]"), &JointLimits::maxAccelDegS2, nullptr},
-    {QT_TRANSLATE_NOOP("SettingsScreen", "Jerk [°/s³]"), &JointLimits::maxJerkDegS3, nullptr},
-    {QT_TRANSLATE_NOOP("SettingsScreen", "Zero pulse [µs]"), nullptr, &ServoCalibration::zeroPulseUs},
-    {QT_TRANSLATE_NOOP("SettingsScreen", "µs per °"), nullptr, &ServoCalibration::usPerDeg},
-};
-
-} // namespace
 
 SettingsScreen::SettingsScreen(session::AppContext &context, QWidget *parent)
     : QWidget(parent)
@@ -92,29 +69,28 @@ QWidget *SettingsScreen::buildConnection()
 
 QWidget *SettingsScreen::buildRobot()
 {
-    auto *box = new QGroupBox(tr("Robot configuration (joint limits and servo calibration)"), this);
-    m_table = new QTableWidget(kJointCount, static_cast<int>(std::size(kColumns)), box);
+    auto *box = new QGroupBox(tr("Robot configuration"), this);
+    m_dhTable = new ModelTable(dhColumns(), box);
+    m_dhTable->setAccessibleName(tr("DH table: link length a, twist alpha, offset d, angle offset theta"));
+    m_table = new ModelTable(limitColumns(), box);
     m_table->setAccessibleName(tr("Joint limits and calibration"));
-    QStringList titles;
-    for (const Column &c : kColumns)
-        titles << tr(c.title);
-    m_table->setHorizontalHeaderLabels(titles);
-    QStringList rows;
-    for (int j = 0; j < kJointCount; ++j)
-        rows << tr("Joint %1").arg(j + 1);
-    m_table->setVerticalHeaderLabels(rows);
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     auto *apply = new QPushButton(tr("Check and apply"), box);
     apply->setAccessibleName(tr("Check and apply the robot configuration"));
     auto *defaults = new QPushButton(tr("Restore defaults"), box);
     defaults->setAccessibleName(tr("Restore the default robot configuration"));
+    for (QPushButton *b : {apply, defaults})
+        b->setMinimumHeight(40);
     auto *buttons = new QHBoxLayout;
     buttons->addStretch(1);
     buttons->addWidget(defaults);
     buttons->addWidget(apply);
     auto *layout = new QVBoxLayout(box);
+    layout->addWidget(new QLabel(tr("Geometry (standard DH, paper eq. 9)"), box));
+    layout->addWidget(m_dhTable);
+    layout->addWidget(new QLabel(tr("Joint limits and servo calibration"), box));
     layout->addWidget(m_table);
     layout->addLayout(buttons);
+    layout->addStretch(1);
     connect(apply, &QPushButton::clicked, this, &SettingsScreen::applyTable);
     connect(defaults, &QPushButton::clicked, this, &SettingsScreen::restoreDefaults);
     fillTable(m_context.config().model());
@@ -145,33 +121,17 @@ void SettingsScreen::connectChosen()
 
 void SettingsScreen::fillTable(const RobotModel &model)
 {
-    for (int j = 0; j < kJointCount; ++j) {
-        for (int c = 0; c < static_cast<int>(std::size(kColumns)); ++c) {
-            const Column &col = kColumns[c];
-            const double value = col.limit ? model.limits[static_cast<std::size_t>(j)].*col.limit
-                                           : model.calibration[static_cast<std::size_t>(j)].*col.servo;
-            m_table->setItem(j, c, new QTableWidgetItem(QString::number(value)));
-        }
-    }
+    m_dhTable->fill(model);
+    m_table->fill(model);
 }
 
 bool SettingsScreen::applyTable()
 {
     RobotModel model = m_context.config().model();
-    for (int j = 0; j < kJointCount; ++j) {
-        for (int c = 0; c < static_cast<int>(std::size(kColumns)); ++c) {
-            bool ok = false;
-            const double value = m_table->item(j, c)->text().toDouble(&ok);
-            if (!ok) {
-                m_message->setText(tr("Joint %1, %2: \"%3\" is not a number.")
-                                       .arg(j + 1).arg(tr(kColumns[c].title), m_table->item(j, c)->text()));
-                return false;
-            }
-            const Column &col = kColumns[c];
-            if (col.limit)
-                model.limits[static_cast<std::size_t>(j)].*col.limit = value;
-            else
-                model.calibration[static_cast<std::size_t>(j)].*col.servo = value;
+    for (const ModelTable *table : {m_dhTable, m_table}) {
+        if (const QString problem = table->readInto(model); !problem.isEmpty()) {
+            m_message->setText(tr("Not applied: %1").arg(problem));
+            return false;
         }
     }
     Status s = m_context.config().setModel(model);

@@ -1,7 +1,7 @@
 #pragma once
 // Settings: which robot to talk to (a serial port, a typed path, or the simulated robot —
-// the default when no Arduino is plugged in), and the robot configuration (joint limits and
-// servo calibration) with validation, persisted, and a way back to the built-in defaults.
+// the default when no Arduino is plugged in), and the robot configuration (DH table, joint
+// limits, servo calibration) with validation, persisted, and a way back to the built-in defaults.
 
 #include "session/appcontext.h"
 
@@ -9,9 +9,10 @@
 
 class QComboBox;
 class QLabel;
-class QTableWidget;
 
 namespace spoonbot {
+
+class ModelTable;
 
 //! QSettings key of the chosen port name.
 inline constexpr char kPortSettingKey[] = "connection/port";
@@ -29,9 +30,12 @@ public:
     static QString savedPortName();
 
     QComboBox *portCombo() const { return m_port; }
-    QTableWidget *jointTable() const { return m_table; }
+    //! Limits and calibration, one row per joint.
+    ModelTable *jointTable() const { return m_table; }
+    //! a [mm], alpha [deg], d [mm], theta offset [deg], one row per joint.
+    ModelTable *dhTable() const { return m_dhTable; }
     QLabel *messageLabel() const { return m_message; }
-    //! Validates the table as a robot model; applies and saves it, or says what is wrong.
+    //! Validates both tables as a robot model; applies and saves it, or says what is wrong.
     bool applyTable();
     void restoreDefaults();
 
@@ -44,7 +48,8 @@ private:
 
     session::AppContext &m_context;
     QComboBox *m_port = nullptr;
-    QTableWidget *m_table = nullptr;
+    ModelTable *m_dhTable = nullptr;
+    ModelTable *m_table = nullptr;
     QLabel *m_message = nullptr;
 };
 

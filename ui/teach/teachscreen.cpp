@@ -3,6 +3,7 @@
 #include "kinematics/fksolverdh.h"
 #include "session/teachmath.h"
 #include "teach/jogpanel.h"
+#include "teach/profilebar.h"
 #include "view3d/armview3d.h"
 
 #include <QComboBox>
@@ -10,11 +11,8 @@
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
-#include <QInputDialog>
 #include <QLabel>
-#include <QMessageBox>
 #include <QPushButton>
-#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -42,21 +40,27 @@ TeachScreen::TeachScreen(session::AppContext &context, QWidget *parent)
     const RobotModel &model = context.config().model();
     m_jog = new JogPanel(model, this);
     m_view = new ArmView3D(model, this);
-    m_view->setMinimumSize(360, 300);
+    m_view->setMinimumSize(360, 220);
     m_message = new QLabel(this);
     m_message->setAccessibleName(tr("Teach message"));
     m_message->setWordWrap(true);
 
+    m_profiles = new ProfileBar(context, this);
+
+    // Jogging on the left; the arm, saving and testing on the right, so that the screen
+    // fits a 1280 x 800 display.
     auto *left = new QVBoxLayout;
     left->addWidget(m_jog);
-    left->addWidget(buildSaveBox());
-    left->addWidget(buildMoveBox());
     left->addStretch(1);
+    auto *right = new QVBoxLayout;
+    right->addWidget(m_view, 1);
+    right->addWidget(buildSaveBox());
+    right->addWidget(buildMoveBox());
     auto *columns = new QHBoxLayout;
-    columns->addLayout(left, 3);
-    columns->addWidget(m_view, 2);
+    columns->addLayout(left, 1);
+    columns->addLayout(right, 1);
     auto *layout = new QVBoxLayout(this);
-    layout->addWidget(buildProfileRow());
+    layout->addWidget(m_profiles);
     layout->addLayout(columns, 1);
     layout->addWidget(m_message);
 
@@ -77,30 +81,13 @@ TeachScreen::TeachScreen(session::AppContext &context, QWidget *parent)
         m_jog->setModel(m_context.config().model());
         m_view->setModel(m_context.config().model());
     });
-    reloadNames(QString());
+    connect(m_profiles, &ProfileBar::message, this, &TeachScreen::say);
+    m_profiles->reload();
 }
 
-QWidget *TeachScreen::buildProfileRow()
-{
-    auto *box = new QGroupBox(tr("User profile"), this);
-    m_profileCombo = new QComboBox(box);
-    m_profileCombo->setAccessibleName(tr("User profile"));
-    m_profileCombo->setMinimumWidth(220);
-    auto *add = button(tr("New…"), tr("New profile"), box);
-    auto *rename = button(tr("Rename…"), tr("Rename profile"), box);
-    auto *copy = button(tr("Duplicate…"), tr("Duplicate profile"), box);
-    auto *remove = button(tr("Delete…"), tr("Delete profile"), box);
-    auto *row = new QHBoxLayout(box);
-    row->addWidget(m_profileCombo, 1);
-    for (QPushButton *b : {add, rename, copy, remove})
-        row->addWidget(b);
-    connect(m_profileCombo, &QComboBox::textActivated, this, &TeachScreen::chooseProfile);
-    connect(add, &QPushButton::clicked, this, &TeachScreen::newProfile);
-    connect(rename, &QPushButton::clicked, this, &TeachScreen::renameProfile);
-    connect(copy, &QPushButton::clicked, this, &TeachScreen::duplicateProfile);
-    connect(remove, &QPushButton::clicked, this, &TeachScreen::deleteProfile);
-    return box;
-}
+void TeachScreen::chooseProfile(const QString &name) { m_profiles->choose(name); }
+
+QComboBox *TeachScreen::profileCombo() const { return m_profiles->combo(); }
 
 QWidget *TeachScreen::buildSaveBox()
 {
@@ -122,13 +109,15 @@ QWidget *TeachScreen::buildSaveBox()
     m_scoop->setRange(0.0, 60.0);
     m_scoop->setValue(15.0);
     m_scoop->setSuffix(tr(" mm scoop"));
+    for (QAbstractSpinBox *spin : std::initializer_list<QAbstractSpinBox *>{m_bowl, m_dip, m_scoop})
+        spin->setMinimumHeight(36);
     auto *grid = new QGridLayout(box);
     grid->addWidget(m_saveHome, 0, 0);
     grid->addWidget(m_saveMouth, 0, 1);
     grid->addWidget(m_bowl, 1, 0);
     grid->addWidget(m_dip, 1, 1);
     grid->addWidget(m_scoop, 1, 2);
-    grid->addWidget(m_saveBowl, 1, 3);
+    grid->addWidget(m_saveBowl, 0, 2);
     connect(m_saveHome, &QPushButton::clicked, this, [this] { savePose(Slot::Home); });
     connect(m_saveMouth, &QPushButton::clicked, this, [this] { savePose(Slot::Mouth); });
     connect(m_saveBowl, &QPushButton::clicked, this, [this] { savePose(Slot::Bowl); });
@@ -152,38 +141,6 @@ QWidget *TeachScreen::buildMoveBox()
         add(tr("Bowl %1").arg(b + 1), [b](const UserProfile &p) { return p.bowls[static_cast<std::size_t>(b)].aboveDeg; });
     add(tr("Mouth"), [](const UserProfile &p) { return p.mouthDeg; });
     return box;
-}
-
-void TeachScreen::reloadNames(const QString &select)
-{
-    const QStringList names = m_context.profiles().names();
-    {
-        QSignalBlocker blocker(m_profileCombo);
-        m_profileCombo->clear();
-        m_profileCombo->addItems(names);
-    }
-    const QString chosen = names.contains(select) ? select : (names.isEmpty() ? QString() : names.front());
-    if (chosen.isEmpty()) {
-        m_context.session().setProfile(std::nullopt);
-        say(tr("No user profile yet: press New… to create one."));
-        return;
-    }
-    chooseProfile(chosen);
-}
-
-void TeachScreen::chooseProfile(const QString &name)
-{
-    m_profileCombo->setCurrentText(name);
-    Result<UserProfile> profile = m_context.profiles().load(name);
-    if (!profile) {
-        m_context.session().setProfile(std::nullopt);
-        say(tr("Profile \"%1\" could not be read, so it was not used and the file was kept as it is: %2")
-                .arg(name, QString::fromStdString(profile.error().message)),
-            true);
-        return;
-    }
-    m_context.session().setProfile(*profile);
-    say(tr("Profile \"%1\" is in use.").arg(name));
 }
 
 bool TeachScreen::savePose(Slot slot)
@@ -229,62 +186,6 @@ void TeachScreen::moveTo(const std::optional<JointVector> &poseDeg, const QStrin
     m_jog->setPose(*poseDeg);
     if (Status s = m_context.session().moveTo(*poseDeg); !s)
         say(tr("Cannot move to %1: %2").arg(name, QString::fromStdString(s.error().message)), true);
-}
-
-void TeachScreen::newProfile()
-{
-    const QString name = QInputDialog::getText(this, tr("New profile"), tr("Name of the person:"));
-    if (name.isEmpty())
-        return;
-    if (Result<UserProfile> p = m_context.profiles().create(name); !p) {
-        say(QString::fromStdString(p.error().message), true);
-        return;
-    }
-    reloadNames(name);
-}
-
-void TeachScreen::renameProfile()
-{
-    const QString from = m_profileCombo->currentText();
-    const QString to = QInputDialog::getText(this, tr("Rename profile"), tr("New name:"), QLineEdit::Normal, from);
-    if (from.isEmpty() || to.isEmpty() || to == from)
-        return;
-    if (Status s = m_context.profiles().rename(from, to); !s) {
-        say(QString::fromStdString(s.error().message), true);
-        return;
-    }
-    reloadNames(to);
-}
-
-void TeachScreen::duplicateProfile()
-{
-    const QString from = m_profileCombo->currentText();
-    const QString to = QInputDialog::getText(this, tr("Duplicate profile"), tr("Name of the copy:"),
-                                             QLineEdit::Normal, tr("%1 (copy)").arg(from));
-    if (from.isEmpty() || to.isEmpty())
-        return;
-    if (Result<UserProfile> p = m_context.profiles().duplicate(from, to); !p) {
-        say(QString::fromStdString(p.error().message), true);
-        return;
-    }
-    reloadNames(to);
-}
-
-void TeachScreen::deleteProfile()
-{
-    const QString name = m_profileCombo->currentText();
-    if (name.isEmpty())
-        return;
-    const auto answer = QMessageBox::question(
-        this, tr("Delete profile"), tr("Delete the profile \"%1\" and all its taught poses? This cannot be undone.").arg(name),
-        QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
-    if (answer != QMessageBox::Yes)
-        return;
-    if (Status s = m_context.profiles().remove(name); !s) {
-        say(QString::fromStdString(s.error().message), true);
-        return;
-    }
-    reloadNames(QString());
 }
 
 void TeachScreen::showMarkers()

@@ -17,6 +17,7 @@ namespace spoonbot {
 
 class ArmView3D;
 class JogPanel;
+class ProfileBar;
 
 class TeachScreen : public QWidget
 {
@@ -29,33 +30,28 @@ public:
     void chooseProfile(const QString &name);
 
     JogPanel *jogPanel() const { return m_jog; }
-    QComboBox *profileCombo() const { return m_profileCombo; }
+    QComboBox *profileCombo() const;
     QLabel *messageLabel() const { return m_message; }
     ArmView3D *armView() const { return m_view; }
     QPushButton *saveHomeButton() const { return m_saveHome; }
     QPushButton *saveBowlButton() const { return m_saveBowl; }
     QPushButton *saveMouthButton() const { return m_saveMouth; }
     QSpinBox *bowlSpin() const { return m_bowl; }
+    QDoubleSpinBox *dipSpin() const { return m_dip; }
 
     enum class Slot { Home, Bowl, Mouth };
     //! Validates the current jog pose as `slot` and saves the profile; false with a message if not.
     bool savePose(Slot slot);
 
 private:
-    QWidget *buildProfileRow();
     QWidget *buildSaveBox();
     QWidget *buildMoveBox();
-    void reloadNames(const QString &select);
-    void newProfile();
-    void renameProfile();
-    void duplicateProfile();
-    void deleteProfile();
     void moveTo(const std::optional<JointVector> &poseDeg, const QString &name);
     void showMarkers();
     void say(const QString &text, bool problem = false);
 
     session::AppContext &m_context;
-    QComboBox *m_profileCombo = nullptr;
+    ProfileBar *m_profiles = nullptr;
     JogPanel *m_jog = nullptr;
     ArmView3D *m_view = nullptr;
     QSpinBox *m_bowl = nullptr;
