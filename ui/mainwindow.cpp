@@ -63,9 +63,10 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
             m_stopBar->setProfileText(tr("%1 (not saved: %2)").arg(p.name, QString::fromStdString(saved.error().message)));
     });
     connect(m_engineering, &EngineeringScreen::executeRequested, this, [this](const ExecutablePlan &plan) {
-        if (m_context.session().state() == SessionState::Ready)
-            m_context.link().execute(plan);
+        if (m_context.session().state() == SessionState::Ready && m_context.link().execute(plan))
+            m_context.recorder().recordNextPlan();
     });
+    connect(&context.recorder(), &session::TelemetryRecorder::recorded, m_engineering, &EngineeringScreen::setMeasured);
     connect(&context.config(), &RobotConfigStore::modelChanged, this,
             [this] { m_armView->setModel(m_context.config().model()); });
     showConnection();

@@ -54,7 +54,11 @@ StopBar::StopBar(QWidget *parent)
     m_clear = new QPushButton(tr("Clear stop"), this);
     m_clear->setAccessibleName(tr("Clear the stop"));
     m_clear->setToolTip(tr("The arm may move again after this"));
-    m_clear->setMinimumHeight(kStopHeightPx / 2);
+    m_clear->setMinimumSize(kStopWidthPx * 3 / 4, kStopHeightPx * 3 / 4);
+    QFont clearFont = m_clear->font();
+    clearFont.setPointSizeF(clearFont.pointSizeF() * 1.4);
+    clearFont.setBold(true);
+    m_clear->setFont(clearFont);
     m_clear->setVisible(false);
 
     m_connection = statusLabel(tr("Connection"), this);
@@ -93,5 +97,7 @@ void StopBar::setProfileText(const QString &text) { m_profile->setText(text); }
 void StopBar::setLatched(bool latched) { m_clear->setVisible(latched); }
 
 QString StopBar::stateText() const { return m_state->text(); }
+
+QString StopBar::profileText() const { return m_profile->text(); }
 
 } // namespace spoonbot

@@ -32,6 +32,7 @@ public:
     QPushButton *stopButton() const { return m_stop; }
     QPushButton *clearButton() const { return m_clear; }
     QString stateText() const;
+    QString profileText() const;
 
 signals:
     void stopClicked();

@@ -262,13 +262,19 @@ void CaregiverScreen::showPhase(CaregiverPhase phase)
     for (std::size_t i = 0; i < m_steps.size(); ++i) {
         const int n = static_cast<int>(i) + 1;
         QString style;
-        if (n == current)
+        QString where; // spoken by screen readers, so the steps are not told by colour alone
+        if (n == current) {
             style = QStringLiteral("background: #1565c0; color: white; font-weight: bold; border-radius: 6px;");
-        else if (n < current)
+            where = tr("now");
+        } else if (n < current) {
             style = QStringLiteral("color: #2e7d32;");
-        else
+            where = tr("done");
+        } else {
             style = QStringLiteral("color: #555;");
+            where = tr("to come");
+        }
         m_steps[i]->setStyleSheet(style);
+        m_steps[i]->setAccessibleDescription(where);
     }
     if (phase == CaregiverPhase::None)
         m_progress->setValue(0);

@@ -35,6 +35,9 @@ public:
     QPushButton *bowlButton(int bowl) const { return m_bowls[static_cast<std::size_t>(bowl)]; }
     QLabel *reasonLabel() const { return m_reason; }
     QProgressBar *progressBar() const { return m_progress; }
+    //! The label of caregiver step `index` (0 = to bowl … 4 = returning); its accessible
+    //! description says "now", "done" or "to come".
+    QLabel *stepLabel(int index) const { return m_steps[static_cast<std::size_t>(index)]; }
     SwitchInput &switchInput() { return m_switch; }
 
 signals:

@@ -1,0 +1,77 @@
+#pragma once
+// The real application context and main window on a simulated robot stepped on an emulated
+// clock (like tests/core/link/simbench.h): deterministic, and faster than real time. Profiles
+// live in a temporary directory; QStandardPaths must be in test mode (initTestCase).
+
+#include "link/simulatedrobot.h"
+#include "link/virtualtransport.h"
+#include "mainwindow.h"
+#include "robot/robotconfig.h"
+#include "session/appcontext.h"
+
+#include <QApplication>
+#include <QTest>
+
+#include <functional>
+#include <memory>
+
+namespace spoonbot::test {
+
+class GuiBench
+{
+public:
+    explicit GuiBench(const QString &profileDirectory)
+        : context([this](const QString &) { return std::make_unique<link::VirtualTransport>(robot); },
+                  profileDirectory)
+    {
+        context.link().setClock([this] { return static_cast<qint64>(robot->nowMs()); });
+    }
+
+    //! Builds and shows the main window (after the test has put profile files in place).
+    bool showWindow()
+    {
+        window = std::make_unique<MainWindow>(context);
+        window->resize(1280, 800);
+        window->show();
+        return QTest::qWaitForWindowExposed(window.get());
+    }
+
+    //! Runs robot, link and widgets for `ms` emulated milliseconds.
+    void run(int ms)
+    {
+        for (int i = 0; i < ms; ++i)
+            stepMs();
+    }
+
+    //! Runs until `done` holds or `maxMs` passed; true if it held.
+    bool runUntil(const std::function<bool()> &done, int maxMs)
+    {
+        for (int i = 0; i < maxMs; ++i) {
+            if (done())
+                return true;
+            stepMs();
+        }
+        return done();
+    }
+
+    bool connect()
+    {
+        context.connectTo(QStringLiteral("sim"));
+        return runUntil([this] { return context.link().state() == link::LinkState::Ready; }, 6000);
+    }
+
+    std::shared_ptr<link::SimulatedRobot> robot = std::make_shared<link::SimulatedRobot>(defaultRobotModel());
+    session::AppContext context;
+    std::unique_ptr<MainWindow> window;
+
+private:
+    void stepMs()
+    {
+        robot->advanceMs(1);
+        QCoreApplication::processEvents();
+        context.link().service();
+        QCoreApplication::processEvents();
+    }
+};
+
+} // namespace spoonbot::test

@@ -1,0 +1,113 @@
+// The teach screen of the real main window on the stepped simulated robot: poses typed into
+// the joint spin boxes move the arm, the save buttons store them in the profile file, and a
+// fresh window on the same folder reads the profile back and can feed from it.
+
+#include "caregiver/caregiverscreen.h"
+#include "common/testmain.h"
+#include "core/session/sessionposes.h"
+#include "guibench.h"
+#include "teach/jogpanel.h"
+#include "teach/teachscreen.h"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QStandardPaths>
+#include <QTabWidget>
+#include <QTemporaryDir>
+
+using namespace spoonbot;
+
+namespace {
+
+//! Emulated time one gentle teach move needs at most [ms].
+constexpr int kMoveBudgetMs = 30000;
+
+double maxDistanceDeg(const JointVector &a, const JointVector &b) { return (a - b).cwiseAbs().maxCoeff(); }
+
+//! Types `value` into a spin box as a user would, and confirms with Enter.
+void type(QAbstractSpinBox *spin, double value)
+{
+    spin->setFocus();
+    spin->selectAll();
+    QTest::keyClicks(spin, QString::number(value));
+    QTest::keyClick(spin, Qt::Key_Return);
+}
+
+//! Types every joint of `targetDeg` and runs the robot until the arm is there.
+bool jogTo(test::GuiBench &bench, const JointVector &targetDeg)
+{
+    JogPanel *jog = bench.window->teach()->jogPanel();
+    for (int j = 0; j < kJointCount; ++j)
+        type(jog->jointSpin(j), targetDeg[j]);
+    return bench.runUntil(
+        [&] {
+            return bench.context.session().state() == session::SessionState::Ready
+                   && maxDistanceDeg(bench.robot->actualDeg(), targetDeg) < 0.05;
+        },
+        kMoveBudgetMs);
+}
+
+} // namespace
+
+class TestTeach : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void teachingSavesAndReloadsTheProfile()
+    {
+        QTemporaryDir dir;
+        const session::UserProfile poses = test::taughtProfile();
+        {
+            test::GuiBench bench(dir.path());
+            QVERIFY(bench.context.profiles().create(QStringLiteral("Dora")).ok());
+            QVERIFY(bench.showWindow());
+            QVERIFY(bench.connect());
+            TeachScreen *teach = bench.window->teach();
+            bench.window->tabs()->setCurrentWidget(teach);
+            QCOMPARE(teach->profileCombo()->currentText(), QStringLiteral("Dora"));
+
+            QVERIFY(jogTo(bench, *poses.homeDeg));
+            QTest::mouseClick(teach->saveHomeButton(), Qt::LeftButton);
+            QCOMPARE(teach->messageLabel()->text(), QStringLiteral("Saved as home."));
+
+            QVERIFY(jogTo(bench, *poses.bowls[1].aboveDeg));
+            type(teach->bowlSpin(), 2);
+            type(teach->dipSpin(), 25.0);
+            QTest::mouseClick(teach->saveBowlButton(), Qt::LeftButton);
+            QCOMPARE(teach->messageLabel()->text(), QStringLiteral("Saved as bowl 2."));
+
+            QVERIFY(jogTo(bench, *poses.mouthDeg));
+            QTest::mouseClick(teach->saveMouthButton(), Qt::LeftButton);
+            QCOMPARE(teach->messageLabel()->text(), QStringLiteral("Saved as mouth."));
+        }
+
+        // A new window on the same folder: the profile comes back as taught.
+        test::GuiBench bench(dir.path());
+        QVERIFY(bench.showWindow());
+        const std::optional<session::UserProfile> &loaded = bench.context.session().profile();
+        QVERIFY(loaded.has_value());
+        QCOMPARE(loaded->name, QStringLiteral("Dora"));
+        QVERIFY(maxDistanceDeg(*loaded->homeDeg, *poses.homeDeg) < 1e-9);
+        QVERIFY(maxDistanceDeg(*loaded->bowls[1].aboveDeg, *poses.bowls[1].aboveDeg) < 1e-9);
+        QVERIFY(maxDistanceDeg(*loaded->mouthDeg, *poses.mouthDeg) < 1e-9);
+        QCOMPARE(loaded->bowls[1].dipDepthMm, 25.0);
+        QVERIFY(!loaded->bowlTaught(0));
+
+        CaregiverScreen *screen = bench.window->caregiver();
+        QCOMPARE(screen->bowlButton(0)->text(), QStringLiteral("Bowl 1\n(not taught)"));
+        QCOMPARE(screen->bowlButton(1)->text(), QStringLiteral("Bowl 2"));
+        QVERIFY(bench.connect());
+        QTest::mouseClick(screen->bowlButton(1), Qt::LeftButton);
+        QVERIFY(screen->feedButton()->isEnabled());
+        QCOMPARE(screen->reasonLabel()->text(), QStringLiteral("Ready. Press Feed for bowl 2."));
+    }
+};
+
+SPOONBOT_TEST_MAIN_GUI(TestTeach)
+#include "tst_teach.moc"
