@@ -9,6 +9,7 @@
 #include "teach/teachscreen.h"
 #include "view3d/armview3d.h"
 
+#include <QScrollArea>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
@@ -16,6 +17,21 @@
 namespace spoonbot {
 
 using session::SessionState;
+
+namespace {
+
+//! The engineer's dense screens scroll on a small display rather than make the whole
+//! window (and with it the caregiver's screen) taller than 800 px.
+QScrollArea *scrollable(QWidget *page)
+{
+    auto *area = new QScrollArea;
+    area->setFrameShape(QFrame::NoFrame);
+    area->setWidgetResizable(true);
+    area->setWidget(page);
+    return area;
+}
+
+} // namespace
 
 MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     : QMainWindow(parent)
@@ -34,15 +50,17 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     m_tabs->setAccessibleName(tr("Screens"));
     m_tabs->addTab(m_caregiver, tr("Feed"));
     m_tabs->addTab(m_teach, tr("Teach"));
-    m_tabs->addTab(m_engineering, tr("Engineering"));
+    m_tabs->addTab(scrollable(m_engineering), tr("Engineering"));
     m_tabs->addTab(m_armView, tr("3D view"));
-    m_tabs->addTab(m_settings, tr("Settings"));
+    m_tabs->addTab(scrollable(m_settings), tr("Settings"));
     QFont tabFont = m_tabs->tabBar()->font();
     tabFont.setPointSizeF(tabFont.pointSizeF() * 1.3);
     m_tabs->tabBar()->setFont(tabFont);
 
     auto *central = new QWidget(this);
     auto *layout = new QVBoxLayout(central);
+    layout->setContentsMargins(6, 4, 6, 6);
+    layout->setSpacing(4);
     layout->addWidget(m_stopBar);
     layout->addWidget(m_tabs, 1);
     setCentralWidget(central);
@@ -57,7 +75,7 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     connect(&s, &session::FeedingSession::profileChanged, this, &MainWindow::showProfile);
     connect(&context.link(), &link::RobotLink::stateChanged, this, &MainWindow::showConnection);
     connect(&context.link(), &link::RobotLink::telemetry, this,
-            [this](const link::Telemetry &t) { m_armView->setPose(t.commandedDeg); });
+            [this] { m_armView->setPose(m_context.session().livePoseDeg()); });
     connect(m_caregiver, &CaregiverScreen::profileEdited, this, [this](const session::UserProfile &p) {
         if (Status saved = m_context.profiles().save(p); !saved)
             m_stopBar->setProfileText(tr("%1 (not saved: %2)").arg(p.name, QString::fromStdString(saved.error().message)));
@@ -72,6 +90,15 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     showConnection();
     showState();
     showProfile();
+}
+
+void MainWindow::showScreen(QWidget *screen)
+{
+    for (int i = 0; i < m_tabs->count(); ++i) {
+        QWidget *page = m_tabs->widget(i);
+        if (page == screen || page->isAncestorOf(screen))
+            m_tabs->setCurrentIndex(i);
+    }
 }
 
 void MainWindow::showConnection()

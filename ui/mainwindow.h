@@ -28,6 +28,8 @@ public:
 
     StopBar *stopBar() const { return m_stopBar; }
     QTabWidget *tabs() const { return m_tabs; }
+    //! Makes the tab holding `screen` (one of the screens below) the current one.
+    void showScreen(QWidget *screen);
     CaregiverScreen *caregiver() const { return m_caregiver; }
     TeachScreen *teach() const { return m_teach; }
     EngineeringScreen *engineering() const { return m_engineering; }

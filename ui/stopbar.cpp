@@ -76,6 +76,7 @@ StopBar::StopBar(QWidget *parent)
     status->setColumnStretch(1, 1);
 
     auto *layout = new QHBoxLayout(this);
+    layout->setContentsMargins(6, 4, 6, 4);
     layout->addWidget(m_stop);
     layout->addWidget(m_clear);
     layout->addLayout(status, 1);

@@ -69,6 +69,12 @@ QString FeedingSession::feedBlockedReason(int bowl) const
     return {};
 }
 
+JointVector FeedingSession::livePoseDeg() const
+{
+    const link::Telemetry &t = m_link.lastTelemetry();
+    return t.servosPowered ? t.commandedDeg : holdingDeg();
+}
+
 JointVector FeedingSession::holdingDeg() const
 {
     if (m_heldDeg)

@@ -71,6 +71,9 @@ public:
     const QString &faultReason() const { return m_faultReason; }
     //! Where the arm is held [deg]: its commanded pose, or the model's home while unpowered.
     JointVector holdingDeg() const;
+    //! Where to draw the arm now [deg]: the firmware's commanded pose while the servos are
+    //! powered (it moves), else holdingDeg() (the firmware reports zeros for unpowered servos).
+    JointVector livePoseDeg() const;
     //! The joint plan of the running or last cycle (to_home prelude included); may be empty.
     const JointPlan &cyclePlan() const { return m_cyclePlan; }
 

@@ -12,6 +12,7 @@
 #include "protocol/protocol.h"
 #include "stopbar.h"
 #include "teach/teachscreen.h"
+#include "view3d/armview3d.h"
 
 #include <QComboBox>
 #include <QDialog>
@@ -23,6 +24,7 @@
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTemporaryDir>
 #include <QVBoxLayout>
 
@@ -95,6 +97,8 @@ private slots:
         QVERIFY(bench.connect());
         QVERIFY(screen->feedButton()->isEnabled());
         QCOMPARE(screen->reasonLabel()->text(), QStringLiteral("Ready. Press Feed for bowl 1."));
+        bench.run(300); // telemetry of the unpowered arm: the views show it resting at home
+        QVERIFY(maxDistanceDeg(bench.window->armView()->pose(), bench.context.config().model().homeDeg) < 1e-9);
         QCOMPARE(shownStep(*screen), 0);
         const JointVector homeDeg = *bench.context.session().profile()->homeDeg;
 
@@ -129,6 +133,7 @@ private slots:
         QCOMPARE(bench.window->stopBar()->stateText(), QStringLiteral("Ready"));
         bench.run(500); // the lagging servos settle
         QVERIFY(maxDistanceDeg(bench.robot->actualDeg(), homeDeg) < 0.1);
+        QVERIFY(maxDistanceDeg(bench.window->armView()->pose(), homeDeg) < 0.05); // the live view followed
     }
 
     void stopHoldsTheArmAndLatches_data()
@@ -232,7 +237,7 @@ private slots:
         QVERIFY(bench.showWindow());
         QVERIFY(bench.connect());
         EngineeringScreen *engineering = bench.window->engineering();
-        bench.window->tabs()->setCurrentWidget(engineering);
+        bench.window->showScreen(engineering);
         const QString before = engineering->measuredView().summaryText(); // no run yet
 
         // The Table VII move (joint 5, -101 -> 0.5 deg in 6 s), cubic, run from the screen.
@@ -260,6 +265,24 @@ private slots:
         QVERIFY2(m.captured(3).toDouble() < 9.0, qPrintable(summary));
     }
 
+    void everyScreenFitsA1280x800Display()
+    {
+        QTemporaryDir dir;
+        QVERIFY(installExample(dir.path()));
+        test::GuiBench bench(dir.path());
+        QVERIFY(bench.showWindow());
+        QTabWidget *tabs = bench.window->tabs();
+        QString pages;
+        for (int i = 0; i < tabs->count(); ++i) {
+            const QSize page = tabs->widget(i)->minimumSizeHint();
+            pages += QStringLiteral(" %1 %2 x %3;").arg(tabs->tabText(i)).arg(page.width()).arg(page.height());
+        }
+        // The tab widget is as large as its largest page needs.
+        const QSize needed = bench.window->minimumSizeHint();
+        QVERIFY2(needed.width() <= 1280 && needed.height() <= 800,
+                 qPrintable(QStringLiteral("the window needs %1 x %2 px; pages:%3").arg(needed.width()).arg(needed.height()).arg(pages)));
+    }
+
     void corruptProfileIsReportedAndKept()
     {
         QTemporaryDir dir;
@@ -283,7 +306,7 @@ private slots:
         QVERIFY(!bench.window->caregiver()->feedButton()->isEnabled());
 
         // Teaching into it is refused; the file stays as it was.
-        bench.window->tabs()->setCurrentWidget(teach);
+        bench.window->showScreen(teach);
         QTest::mouseClick(teach->saveHomeButton(), Qt::LeftButton);
         QVERIFY(teach->messageLabel()->text().startsWith(QStringLiteral("Choose or create")));
         QFile file(path);

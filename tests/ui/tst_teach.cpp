@@ -69,7 +69,7 @@ private slots:
             QVERIFY(bench.showWindow());
             QVERIFY(bench.connect());
             TeachScreen *teach = bench.window->teach();
-            bench.window->tabs()->setCurrentWidget(teach);
+            bench.window->showScreen(teach);
             QCOMPARE(teach->profileCombo()->currentText(), QStringLiteral("Dora"));
 
             QVERIFY(jogTo(bench, *poses.homeDeg));

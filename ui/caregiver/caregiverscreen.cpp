@@ -130,6 +130,7 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
 QWidget *CaregiverScreen::buildOptions()
 {
     auto *box = new QGroupBox(tr("Options"), this);
+    box->setFont(scaled(font(), 1.3)); // the labels as large as the choices
     m_speed = new QComboBox(box);
     m_speed->setAccessibleName(tr("Speed"));
     m_speed->addItem(tr("Gentle (slow and calm)"), int(SpeedPreset::Gentle));

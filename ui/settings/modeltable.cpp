@@ -4,6 +4,13 @@
 
 namespace spoonbot {
 
+namespace {
+
+//! Row height [px]: a cell large enough to tap and edit.
+constexpr int kRowHeightPx = 32;
+
+} // namespace
+
 ModelTable::ModelTable(std::vector<ModelColumn> columns, QWidget *parent)
     : QTableWidget(kJointCount, static_cast<int>(columns.size()), parent)
     , m_columns(std::move(columns))
@@ -17,8 +24,10 @@ ModelTable::ModelTable(std::vector<ModelColumn> columns, QWidget *parent)
         rows << tr("Joint %1").arg(j + 1);
     setVerticalHeaderLabels(rows);
     horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
+    verticalHeader()->setDefaultSectionSize(kRowHeightPx);
     setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     // Five rows always fit: the table is as tall as its content, never scrolled.
     setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);

@@ -26,8 +26,9 @@ SettingsScreen::SettingsScreen(session::AppContext &context, QWidget *parent)
     m_message->setWordWrap(true);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(buildConnection());
-    layout->addWidget(buildRobot(), 1);
+    layout->addWidget(buildRobot());
     layout->addWidget(m_message);
+    layout->addStretch(1);
     connect(&context.config(), &RobotConfigStore::modelChanged, this, [this] { fillTable(m_context.config().model()); });
 }
 
@@ -90,7 +91,6 @@ QWidget *SettingsScreen::buildRobot()
     layout->addWidget(new QLabel(tr("Joint limits and servo calibration"), box));
     layout->addWidget(m_table);
     layout->addLayout(buttons);
-    layout->addStretch(1);
     connect(apply, &QPushButton::clicked, this, &SettingsScreen::applyTable);
     connect(defaults, &QPushButton::clicked, this, &SettingsScreen::restoreDefaults);
     fillTable(m_context.config().model());

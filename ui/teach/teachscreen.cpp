@@ -75,7 +75,7 @@ TeachScreen::TeachScreen(session::AppContext &context, QWidget *parent)
             m_jog->setPose(m_context.session().holdingDeg());
     });
     connect(&context.link(), &link::RobotLink::telemetry, this,
-            [this](const link::Telemetry &t) { m_view->setPose(t.commandedDeg); });
+            [this] { m_view->setPose(m_context.session().livePoseDeg()); });
     connect(&s, &session::FeedingSession::profileChanged, this, &TeachScreen::showMarkers);
     connect(&context.config(), &RobotConfigStore::modelChanged, this, [this] {
         m_jog->setModel(m_context.config().model());
