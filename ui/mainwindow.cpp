@@ -3,6 +3,7 @@
 #include "caregiver/caregiverscreen.h"
 #include "engineering/engineeringscreen.h"
 #include "escapestop.h"
+#include "kinematics/fksolverdh.h"
 #include "link/portdiscovery.h"
 #include "settings/settingsscreen.h"
 #include "stopbar.h"
@@ -73,6 +74,10 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     connect(&s, &session::FeedingSession::stateChanged, this, &MainWindow::showState);
     connect(&s, &session::FeedingSession::phaseChanged, this, &MainWindow::showState);
     connect(&s, &session::FeedingSession::profileChanged, this, &MainWindow::showProfile);
+    connect(&s, &session::FeedingSession::cycleStarted, this, [this] {
+        const JointPlan plan = m_context.session().cyclePlan();
+        m_armView->setPlan(plan.durationS(), [plan](double tS) { return plan.at(tS).q; });
+    });
     connect(&context.link(), &link::RobotLink::stateChanged, this, &MainWindow::showConnection);
     connect(&context.link(), &link::RobotLink::telemetry, this,
             [this] { m_armView->setPose(m_context.session().livePoseDeg()); });
@@ -147,16 +152,25 @@ void MainWindow::showProfile()
     const std::optional<session::UserProfile> &p = m_context.session().profile();
     m_stopBar->setProfileText(p ? p->name : tr("none chosen"));
     if (p) {
+        // The 3D view marks where the spoon tip is taught to be above each bowl and at the mouth.
+        const FkSolverDh fk(m_context.config().model());
         QMap<QString, JointVector> poses;
+        std::vector<Eigen::Vector3d> bowlTipsMm;
+        std::optional<Eigen::Vector3d> mouthTipMm;
         if (p->homeDeg)
             poses.insert(tr("Home"), *p->homeDeg);
         for (int b = 0; b < session::kBowlCount; ++b) {
-            if (p->bowls[static_cast<std::size_t>(b)].aboveDeg)
-                poses.insert(tr("Bowl %1").arg(b + 1), *p->bowls[static_cast<std::size_t>(b)].aboveDeg);
+            if (const auto &above = p->bowls[static_cast<std::size_t>(b)].aboveDeg) {
+                poses.insert(tr("Bowl %1").arg(b + 1), *above);
+                bowlTipsMm.push_back(fk.jntToSpoon(*above).tipMm);
+            }
         }
-        if (p->mouthDeg)
+        if (p->mouthDeg) {
             poses.insert(tr("Mouth"), *p->mouthDeg);
+            mouthTipMm = fk.jntToSpoon(*p->mouthDeg).tipMm;
+        }
         m_engineering->setSavedPoses(poses);
+        m_armView->setMarkers(bowlTipsMm, mouthTipMm);
     }
 }
 

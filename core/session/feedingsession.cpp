@@ -129,6 +129,7 @@ Status FeedingSession::feed(int bowl)
         return s;
     }
     m_cyclePlan = std::move(whole);
+    emit cycleStarted();
     m_progress = 0.0;
     emit progressChanged(m_progress);
     setPhase(CaregiverPhase::ToBowl);

@@ -83,6 +83,8 @@ signals:
     void profileChanged();
     void phaseChanged(spoonbot::session::CaregiverPhase phase);
     void progressChanged(double fraction);
+    //! feed() started a cycle: cyclePlan() is the motion up to the mouth (and back with a dwell).
+    void cycleStarted();
     //! The arm is back home after a whole cycle.
     void cycleFinished();
     //! A teach move reached its target (none queued after it).

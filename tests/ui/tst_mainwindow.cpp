@@ -13,6 +13,7 @@
 #include "stopbar.h"
 #include "teach/teachscreen.h"
 #include "view3d/armview3d.h"
+#include "view3d/playbackbar.h"
 
 #include <QComboBox>
 #include <QDialog>
@@ -110,6 +111,7 @@ private slots:
         }
         QCOMPARE(bench.context.session().state(), session::SessionState::Moving);
         QVERIFY(!screen->feedButton()->isEnabled());
+        QVERIFY(!bench.window->armView()->playbackBar()->isHidden()); // the 3D view got the cycle's plan
 
         std::vector<int> steps; // each step shown as "now", in order, without repeats
         int lastProgress = 0;
