@@ -26,6 +26,8 @@ endif()
 qt_standard_project_setup()
 
 include(GNUInstallDirs)
+# Reverse-DNS id of the desktop entry, AppStream file and Wayland app id (placeholder domain).
+set(SPOONBOT_APP_ID invalid.example.spoonbot)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SpoonbotWarnings)
 

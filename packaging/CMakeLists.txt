@@ -5,7 +5,6 @@
 # not from /usr/local: with another prefix, copy the rule to /etc/udev/rules.d.
 set(SPOONBOT_UDEV_RULES_DIR "lib/udev/rules.d" CACHE STRING "udev rules directory, relative to the prefix")
 set(SPOONBOT_DATA_DIR ${CMAKE_INSTALL_DATADIR}/spoonbot)
-set(SPOONBOT_APP_ID invalid.example.spoonbot)
 # Date of the release PROJECT_VERSION names (AppStream); set with the version.
 set(SPOONBOT_RELEASE_DATE 2026-12-13)
 

@@ -15,6 +15,7 @@
 #include <QTabWidget>
 #include <QTextStream>
 #include <QTimer>
+#include <QTranslator>
 
 #include <chrono>
 
@@ -48,6 +49,12 @@ int main(int argc, char **argv)
     QApplication::setOrganizationName(QStringLiteral("spoonbot"));
     QApplication::setApplicationVersion(QStringLiteral(SPOONBOT_VERSION));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/spoonbot/icons/spoonbot.svg")));
+    QGuiApplication::setDesktopFileName(QStringLiteral(SPOONBOT_APP_ID));
+    // The catalogues are installed in <prefix>/share/spoonbot/translations, beside <prefix>/bin.
+    QTranslator translator;
+    if (translator.load(QLocale(), QStringLiteral("spoonbot"), QStringLiteral("_"),
+                        QCoreApplication::applicationDirPath() + QStringLiteral("/" SPOONBOT_TRANSLATIONS_RELATIVE)))
+        QCoreApplication::installTranslator(&translator);
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Spoon-feeding robot arm"));
