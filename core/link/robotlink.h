@@ -122,6 +122,9 @@ private:
     qint64 m_lastHeardMs = 0;       //!< [ms] last valid firmware frame
     int m_helloRequests = 0;
     bool m_helloSeen = false;
+    //! The newest command sent that sets a firmware state (STOP, CLEAR, START...): a lost
+    //! older one is superseded and never resent, so a late STOP cannot follow its CLEAR.
+    proto::MsgType m_lastStateCommand = proto::MsgType::Heartbeat;
     std::uint8_t m_configAckedMask = 0;
     int m_peakInFlightBytes = 0;    //!< [bytes]
 

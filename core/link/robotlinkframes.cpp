@@ -61,6 +61,8 @@ void RobotLink::sendCommand(proto::MsgType type, int attempt)
     // Heartbeats matter only when nothing else is in flight; they never overrun the window.
     if (type == proto::MsgType::Heartbeat && !m_window.fits(proto::maxWireBytes(0), 0))
         return;
+    if (goalOf(type))
+        m_lastStateCommand = type;
     InFlightFrame record;
     record.attempt = attempt;
     sendFrame(type, nullptr, 0, record);
@@ -166,7 +168,8 @@ void RobotLink::onLost(const InFlightFrame &frame)
     default:
         break;
     }
-    if (!goalOf(frame.type) || (frame.type == proto::MsgType::Start && !m_planActive))
+    if (!goalOf(frame.type) || frame.type != m_lastStateCommand
+        || (frame.type == proto::MsgType::Start && !m_planActive))
         return;
     if (frame.attempt < kCommandAttempts) {
         sendCommand(frame.type, frame.attempt + 1);
