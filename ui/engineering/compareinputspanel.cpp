@@ -106,9 +106,11 @@ ComparisonInput CompareInputsPanel::input() const
     ComparisonInput input;
     input.startDeg = m_start->valueDeg();
     input.goalDeg = m_goal->valueDeg();
-    for (int i = 0; i < m_via->count(); ++i)
-        if (m_via->item(i)->checkState() == Qt::Checked)
-            input.viaDeg.push_back(m_posesDeg.value(m_via->item(i)->text()));
+    for (int i = 0; i < m_via->count(); ++i) {
+        const auto pose = m_posesDeg.constFind(m_via->item(i)->text());
+        if (m_via->item(i)->checkState() == Qt::Checked && pose != m_posesDeg.cend())
+            input.viaDeg.push_back(*pose);
+    }
     if (!m_fromLimits->isChecked())
         input.durationS = m_duration->value();
     input.profiles = m_profiles->profiles();
