@@ -21,7 +21,7 @@ const QColor kCurveColours[] = {QColor(0, 114, 178), QColor(213, 94, 0), QColor(
 const Qt::PenStyle kJointStyles[kJointCount] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine,
                                                 Qt::DashDotDotLine};
 
-QString axisTitle(CurveQuantity quantity)
+QString chartTitle(CurveQuantity quantity)
 {
     switch (quantity) {
     case CurveQuantity::Position: return QObject::tr("position q [°]");
@@ -53,7 +53,7 @@ CurveCharts::CurveCharts(QWidget *parent) : QWidget(parent)
     for (int k = 0; k < kCurveQuantityCount; ++k) {
         auto *chart = new QChart;
         const auto quantity = static_cast<CurveQuantity>(k);
-        chart->setTitle(axisTitle(quantity));
+        chart->setTitle(chartTitle(quantity));
         chart->setMargins(QMargins(4, 4, 4, 4));
         // The colours and dashes mean the same on all four charts: one legend is enough
         // and leaves the others their width.
@@ -63,14 +63,15 @@ CurveCharts::CurveCharts(QWidget *parent) : QWidget(parent)
         m_charts[k].timeAxis->setTitleText(tr("time t [s]"));
         m_charts[k].timeAxis->setLabelFormat(QStringLiteral("%.1f"));
         m_charts[k].valueAxis = new QValueAxis;
-        m_charts[k].valueAxis->setTitleText(axisTitle(quantity));
+        // The chart's title names the quantity; the short axis title fits the chart's height.
+        m_charts[k].valueAxis->setTitleText(QStringLiteral("%1 [%2]").arg(symbolOf(k), unitText(k)));
         m_charts[k].valueAxis->setLabelFormat(QStringLiteral("%.3g"));
         chart->addAxis(m_charts[k].timeAxis, Qt::AlignBottom);
         chart->addAxis(m_charts[k].valueAxis, Qt::AlignLeft);
         m_views[k] = new QChartView(chart, this);
         m_views[k]->setRenderHint(QPainter::Antialiasing);
         m_views[k]->setMinimumSize(260, 200);
-        m_views[k]->setAccessibleName(tr("%1 chart").arg(axisTitle(quantity)));
+        m_views[k]->setAccessibleName(tr("%1 chart").arg(chartTitle(quantity)));
         grid->addWidget(m_views[k], k / 2, k % 2);
     }
     m_hover = new QLabel(tr("Point at a curve to read its value."), this);
