@@ -6,6 +6,7 @@
 #include "settings/modeltable.h"
 #include "settings/settingsscreen.h"
 
+#include <QComboBox>
 #include <QFile>
 #include <QLabel>
 #include <QPushButton>
@@ -52,6 +53,29 @@ private slots:
             QCOMPARE(dh->item(j, 0)->text(), a[j]);
         QCOMPARE(dh->item(0, 1)->text(), QStringLiteral("-90"));
         QCOMPARE(dh->item(0, 2)->text(), QStringLiteral("50"));
+    }
+
+    void flashFirmwareRefusesTheSimulatedRobot()
+    {
+        session::AppContext context;
+        SettingsScreen screen(context);
+        screen.portCombo()->setEditText(QStringLiteral("sim"));
+        QTest::mouseClick(screen.flashButton(), Qt::LeftButton);
+        QVERIFY(screen.messageLabel()->text().contains(QStringLiteral("needs no firmware")));
+        QVERIFY(screen.flashButton()->isEnabled());
+    }
+
+    void flashFirmwareReportsWhyItCouldNot()
+    {
+        // No board behind the port: whatever is missing first (avrdude, the shipped .hex, the
+        // port), the screen says so and offers the button again; it never claims success.
+        session::AppContext context;
+        SettingsScreen screen(context);
+        screen.portCombo()->setEditText(QStringLiteral("/dev/spoonbot-test-no-such-port"));
+        QTest::mouseClick(screen.flashButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(screen.flashButton()->isEnabled(), 30000);
+        const QString message = screen.messageLabel()->text();
+        QVERIFY2(!message.isEmpty() && !message.contains(QStringLiteral("Firmware written")), qPrintable(message));
     }
 
     void dhEditIsAppliedSavedAndReadBack()

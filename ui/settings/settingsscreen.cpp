@@ -55,15 +55,29 @@ QWidget *SettingsScreen::buildConnection()
     connectButton->setAccessibleName(tr("Connect to the chosen robot"));
     auto *disconnectButton = new QPushButton(tr("Disconnect"), box);
     disconnectButton->setAccessibleName(tr("Disconnect the robot"));
+    m_flashButton = new QPushButton(tr("Flash firmware"), box);
+    m_flashButton->setAccessibleName(tr("Write the spoonbot firmware to the chosen Arduino"));
     auto *row = new QHBoxLayout(box);
     row->addWidget(new QLabel(tr("Robot:"), box));
     row->addWidget(m_port, 1);
     row->addWidget(rescanButton);
     row->addWidget(connectButton);
     row->addWidget(disconnectButton);
+    row->addWidget(m_flashButton);
     connect(rescanButton, &QPushButton::clicked, this, &SettingsScreen::rescan);
     connect(connectButton, &QPushButton::clicked, this, &SettingsScreen::connectChosen);
     connect(disconnectButton, &QPushButton::clicked, &m_context.link(), &link::RobotLink::disconnectFrom);
+    connect(m_flashButton, &QPushButton::clicked, this, &SettingsScreen::flashChosen);
+    connect(&m_flasher, &link::FirmwareFlasher::finished, this, [this](const Status &status) {
+        m_flashButton->setEnabled(true);
+        m_message->setText(status ? tr("Firmware written. Press Connect.")
+                                  : QString::fromStdString(status.error().message));
+    });
+    // A board without (or with older) spoonbot firmware: point at the button that fixes it.
+    connect(&m_context.link(), &link::RobotLink::errorOccurred, this, [this](const link::LinkError &error) {
+        if (error.kind == link::LinkErrorKind::NoFirmware || error.kind == link::LinkErrorKind::VersionMismatch)
+            m_message->setText(tr("%1 Press Flash firmware to install the spoonbot firmware.").arg(error.message));
+    });
     rescan();
     return box;
 }
@@ -110,10 +124,28 @@ void SettingsScreen::rescan()
         m_port->setEditText(saved);
 }
 
-void SettingsScreen::connectChosen()
+QString SettingsScreen::chosenPort() const
 {
     const int index = m_port->findText(m_port->currentText());
-    const QString port = index >= 0 ? m_port->itemData(index).toString() : m_port->currentText().trimmed();
+    return index >= 0 ? m_port->itemData(index).toString() : m_port->currentText().trimmed();
+}
+
+void SettingsScreen::flashChosen()
+{
+    const QString port = chosenPort();
+    if (port == QLatin1String(link::kSimulatedPortName)) {
+        m_message->setText(tr("The simulated robot needs no firmware: choose the Arduino's port."));
+        return;
+    }
+    m_context.link().disconnectFrom(); // avrdude needs the port to itself
+    m_flashButton->setEnabled(false);
+    m_message->setText(tr("Writing the firmware to %1…").arg(port));
+    m_flasher.start(link::FlashRequest{port, link::FirmwareFlasher::shippedFirmwarePath()});
+}
+
+void SettingsScreen::connectChosen()
+{
+    const QString port = chosenPort();
     QSettings().setValue(QLatin1String(kPortSettingKey), port);
     m_context.connectTo(port);
     m_message->setText(tr("Connecting to %1…").arg(m_port->currentText()));

@@ -3,12 +3,14 @@
 // the default when no Arduino is plugged in), and the robot configuration (DH table, joint
 // limits, servo calibration) with validation, persisted, and a way back to the built-in defaults.
 
+#include "link/firmwareflasher.h"
 #include "session/appcontext.h"
 
 #include <QWidget>
 
 class QComboBox;
 class QLabel;
+class QPushButton;
 
 namespace spoonbot {
 
@@ -35,6 +37,7 @@ public:
     //! a [mm], alpha [deg], d [mm], theta offset [deg], one row per joint.
     ModelTable *dhTable() const { return m_dhTable; }
     QLabel *messageLabel() const { return m_message; }
+    QPushButton *flashButton() const { return m_flashButton; }
     //! Validates both tables as a robot model; applies and saves it, or says what is wrong.
     bool applyTable();
     void restoreDefaults();
@@ -44,6 +47,10 @@ private:
     QWidget *buildRobot();
     void rescan();
     void connectChosen();
+    //! The port chosen in the list (its device name), or the path typed.
+    QString chosenPort() const;
+    //! Writes the shipped firmware to the chosen board with avrdude (the port is freed first).
+    void flashChosen();
     void fillTable(const RobotModel &model);
 
     session::AppContext &m_context;
@@ -51,6 +58,8 @@ private:
     ModelTable *m_dhTable = nullptr;
     ModelTable *m_table = nullptr;
     QLabel *m_message = nullptr;
+    QPushButton *m_flashButton = nullptr;
+    link::FirmwareFlasher m_flasher;
 };
 
 } // namespace spoonbot
