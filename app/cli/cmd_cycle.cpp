@@ -51,8 +51,8 @@ int runCycle(const QStringList &arguments)
     QJsonObject out = planToJson(plan, *samples);
     if (planned->afterContinue)
         out.insert(QStringLiteral("hold_at_s"), holdAtS);
-    out.insert(QStringLiteral("preset"), QString::fromLatin1(toString(file->parameters.preset)));
-    out.insert(QStringLiteral("mode"), QString::fromLatin1(toString(file->parameters.mode)));
+    out.insert(QStringLiteral("preset"), QString::fromLatin1(presetName(file->parameters.preset)));
+    out.insert(QStringLiteral("mode"), QString::fromLatin1(viaModeName(file->parameters.mode)));
     out.insert(QStringLiteral("profile"), QString::fromStdString(toString(file->parameters.profile)));
     out.insert(QStringLiteral("metrics"), metricsToJson(computePlanMetrics(plan, *model)));
     printJson(out);

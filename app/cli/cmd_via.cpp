@@ -71,7 +71,7 @@ int runVia(const QStringList &arguments)
         return kExitOk;
     }
     QJsonObject out = planToJson(*plan, *samples);
-    out.insert(QStringLiteral("mode"), QString::fromLatin1(toString(in.mode)));
+    out.insert(QStringLiteral("mode"), QString::fromLatin1(viaModeName(in.mode)));
     out.insert(QStringLiteral("profile"), QString::fromStdString(toString(in.profile)));
     out.insert(QStringLiteral("metrics"), metricsToJson(computePlanMetrics(*plan, *model)));
     printJson(out);

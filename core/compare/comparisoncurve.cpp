@@ -13,7 +13,7 @@ const char *unitOf(CurveQuantity quantity)
     return "";
 }
 
-const char *toString(CurveQuantity quantity)
+const char *curveQuantityName(CurveQuantity quantity)
 {
     switch (quantity) {
     case CurveQuantity::Position: return "position";

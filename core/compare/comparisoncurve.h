@@ -57,6 +57,6 @@ struct ComparisonCurve
 //! "deg", "deg/s", ... for axis titles and table headers.
 const char *unitOf(CurveQuantity quantity);
 //! "position", "velocity", "acceleration", "jerk"
-const char *toString(CurveQuantity quantity);
+const char *curveQuantityName(CurveQuantity quantity);
 
 } // namespace spoonbot

@@ -12,7 +12,7 @@ SpeedSettings speedSettings(SpeedPreset preset)
     return SpeedSettings{};
 }
 
-const char *toString(SpeedPreset preset)
+const char *presetName(SpeedPreset preset)
 {
     switch (preset) {
     case SpeedPreset::Gentle: return "gentle";
@@ -25,7 +25,7 @@ const char *toString(SpeedPreset preset)
 Result<SpeedPreset> parseSpeedPreset(const std::string &name)
 {
     for (SpeedPreset p : {SpeedPreset::Gentle, SpeedPreset::Normal, SpeedPreset::Fast}) {
-        if (name == toString(p))
+        if (name == presetName(p))
             return p;
     }
     return Error{ErrorCode::InvalidArgument, "speed preset '" + name + "' is unknown; use gentle, normal or fast"};

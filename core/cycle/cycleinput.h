@@ -52,7 +52,7 @@ struct SpeedSettings
 
 SpeedSettings speedSettings(SpeedPreset preset);
 //! "gentle" / "normal" / "fast"
-const char *toString(SpeedPreset preset);
+const char *presetName(SpeedPreset preset);
 Result<SpeedPreset> parseSpeedPreset(const std::string &name);
 
 struct CycleParameters

@@ -196,8 +196,8 @@ QByteArray posesFileToJson(const PosesFile &file)
     const CycleParameters &p = file.parameters;
     root.insert(QStringLiteral("parameters"),
                 QJsonObject{{QStringLiteral("profile"), QString::fromStdString(toString(p.profile))},
-                            {QStringLiteral("preset"), QString::fromLatin1(toString(p.preset))},
-                            {QStringLiteral("mode"), QString::fromLatin1(toString(p.mode))},
+                            {QStringLiteral("preset"), QString::fromLatin1(presetName(p.preset))},
+                            {QStringLiteral("mode"), QString::fromLatin1(viaModeName(p.mode))},
                             {QStringLiteral("approach_distance_mm"), p.approachDistanceMm},
                             {QStringLiteral("approach_speed_mm_s"), p.approachSpeedMmS},
                             {QStringLiteral("approach_accel_mm_s2"), p.approachAccelMmS2},

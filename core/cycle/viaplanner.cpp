@@ -150,7 +150,7 @@ Result<JointPlan> planStop(const ViaInput &in)
 
 } // namespace
 
-const char *toString(ViaMode mode) { return mode == ViaMode::Stop ? "stop" : "smooth"; }
+const char *viaModeName(ViaMode mode) { return mode == ViaMode::Stop ? "stop" : "smooth"; }
 
 Result<ViaMode> parseViaMode(const std::string &name)
 {

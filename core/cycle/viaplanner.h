@@ -28,7 +28,7 @@ namespace spoonbot {
 enum class ViaMode { Stop, Smooth };
 
 //! "stop" / "smooth"
-const char *toString(ViaMode mode);
+const char *viaModeName(ViaMode mode);
 Result<ViaMode> parseViaMode(const std::string &name);
 
 //! Shortest segment a from-limits allocation gives a waypoint repeated in smooth mode [s].

@@ -74,7 +74,7 @@ void benchCycle()
             const Result<FeedingPlan> plan = planner.plan(poses, p);
             g_sink = g_sink + (plan.ok() ? plan->plan.durationS() : -1.0);
         });
-        std::printf("  %-6s quintic: median %8.1f us, worst %8.1f us per plan\n", toString(mode), t.medianUs, t.worstUs);
+        std::printf("  %-6s quintic: median %8.1f us, worst %8.1f us per plan\n", viaModeName(mode), t.medianUs, t.worstUs);
     }
 
     std::printf("via points (Table III start, one via, Table III end; times from the limits)\n");
@@ -87,7 +87,7 @@ void benchCycle()
             const Result<JointPlan> plan = planVia(in);
             g_sink = g_sink + (plan.ok() ? plan->durationS() : -1.0);
         });
-        std::printf("  %-6s 3 waypoints: median %8.2f us, worst %8.1f us per plan\n", toString(mode), t.medianUs,
+        std::printf("  %-6s 3 waypoints: median %8.2f us, worst %8.1f us per plan\n", viaModeName(mode), t.medianUs,
                     t.worstUs);
     }
     std::printf("\n");
