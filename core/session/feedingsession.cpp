@@ -168,7 +168,7 @@ void FeedingSession::pause() { m_link.pause(); }
 
 void FeedingSession::resume() { m_link.resume(); }
 
-void FeedingSession::stop()
+void FeedingSession::latchStop()
 {
     m_stopLatched = true;
     m_activity = Activity::None;
@@ -176,6 +176,11 @@ void FeedingSession::stop()
     m_afterContinue.reset();
     m_queuedTargetDeg.reset();
     m_heldDeg.reset();
+}
+
+void FeedingSession::stop()
+{
+    latchStop();
     m_link.stop();
     updateState();
 }
@@ -263,12 +268,7 @@ void FeedingSession::endCycle()
 void FeedingSession::onStopped()
 {
     // A STOP from anywhere (this session, the firmware) latches here too.
-    m_stopLatched = true;
-    m_activity = Activity::None;
-    m_waitingForDone = false;
-    m_afterContinue.reset();
-    m_queuedTargetDeg.reset();
-    m_heldDeg.reset();
+    latchStop();
     updateState();
 }
 

@@ -91,6 +91,8 @@ signals:
     void moveFinished();
 
 private:
+    //! Latches STOP and forgets every motion in progress or queued (no signal).
+    void latchStop();
     enum class Activity { None, Feeding, Returning, Teaching };
 
     Result<Trajectory> gentleMove(const JointVector &fromDeg, const JointVector &toDeg) const;
