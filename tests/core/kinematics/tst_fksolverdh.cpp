@@ -1,6 +1,7 @@
 // Forward kinematics and the Jacobian against hand calculations and finite differences.
 
 #include "common/testmain.h"
+#include "kinematicstestsupport.h"
 #include "kinematics/fksolverdh.h"
 #include "kinematics/jacobiansolverdh.h"
 #include "robot/robotconfig.h"
@@ -15,25 +16,10 @@ Q_DECLARE_METATYPE(spoonbot::JointVector)
 Q_DECLARE_METATYPE(Eigen::Vector3d)
 
 using namespace spoonbot;
+using spoonbot::test::joints;
+using spoonbot::test::randomWithinLimits;
 
 namespace {
-
-JointVector joints(double a, double b, double c, double d, double e)
-{
-    JointVector q;
-    q << a, b, c, d, e;
-    return q;
-}
-
-JointVector randomWithinLimits(const RobotModel &m, std::mt19937 &rng)
-{
-    JointVector q;
-    for (int i = 0; i < kJointCount; ++i) {
-        const JointLimits &l = m.limits[static_cast<std::size_t>(i)];
-        q[i] = std::uniform_real_distribution<double>(l.minDeg, l.maxDeg)(rng);
-    }
-    return q;
-}
 
 //! The paper's eqs. (14)-(16) with their sign slips fixed: an independent closed form.
 Eigen::Vector3d closedFormTipMm(const JointVector &qDeg)

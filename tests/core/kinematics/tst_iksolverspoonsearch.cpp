@@ -1,6 +1,7 @@
 // Spoon IK: round trips, the seed criterion, and honest failures.
 
 #include "common/testmain.h"
+#include "kinematicstestsupport.h"
 #include "kinematics/fksolverdh.h"
 #include "kinematics/iksolverspoonsearch.h"
 #include "robot/robotconfig.h"
@@ -15,6 +16,8 @@ Q_DECLARE_METATYPE(spoonbot::RobotModel)
 Q_DECLARE_METATYPE(Eigen::Vector3d)
 
 using namespace spoonbot;
+using spoonbot::test::joints;
+using spoonbot::test::randomWithinLimits;
 
 namespace {
 
@@ -24,22 +27,6 @@ QString codeOf(const Error &error)
     return QString::fromLatin1(errorCodeName(error.code));
 }
 
-JointVector joints(double a, double b, double c, double d, double e)
-{
-    JointVector q;
-    q << a, b, c, d, e;
-    return q;
-}
-
-JointVector randomWithinLimits(const RobotModel &m, std::mt19937 &rng)
-{
-    JointVector q;
-    for (int i = 0; i < kJointCount; ++i) {
-        const JointLimits &l = m.limits[static_cast<std::size_t>(i)];
-        q[i] = std::uniform_real_distribution<double>(l.minDeg, l.maxDeg)(rng);
-    }
-    return q;
-}
 
 SpoonTarget targetOf(const FkSolverDh &fk, const JointVector &q)
 {
