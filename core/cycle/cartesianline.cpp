@@ -6,6 +6,7 @@
 #include "common/numberformat.h"
 #include "trajectory/planner.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
@@ -66,13 +67,15 @@ Result<std::vector<JointVector>> CartesianLinePlanner::solveNodes(const Cartesia
                                                     + formatNumber(step, 6) + " deg to another branch; limit is "
                                                     + formatNumber(kMaxNodeStepDeg, 6) + " deg per node"};
         }
-        SpoonTaskJacobian J;
-        m_ik.jntToTaskJac(*q, J);
+        SpoonTaskJacobian J = m_ik.lastTaskJacobian();
         J.row(3) *= kPitchLengthMm;
+        // Every singular value >= the minimum exactly when J J^T - min^2 I is positive
+        // definite: a 4x4 Cholesky per node, the eigenvalues only for the message.
         const Eigen::Matrix4d JJt = J * J.transpose();
-        const double smallest = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(
-                                                            JJt, Eigen::EigenvaluesOnly).eigenvalues()[0]));
-        if (smallest < kMinSingularValueMm) {
+        const double minimum2 = kMinSingularValueMm * kMinSingularValueMm;
+        if ((JJt - minimum2 * Eigen::Matrix4d::Identity()).llt().info() != Eigen::Success) {
+            const double smallest = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d>(
+                                                                JJt, Eigen::EigenvaluesOnly).eigenvalues()[0]));
             return Error{ErrorCode::Singular, in.name + " " + where() + ": the arm is near a singular configuration "
                                                   "(smallest task singular value " + formatNumber(smallest, 6)
                                                   + " mm/rad; at least " + formatNumber(kMinSingularValueMm, 6)

@@ -26,12 +26,18 @@ IkSolverSpoonLocal::IkSolverSpoonLocal(const RobotModel &model)
 
 void IkSolverSpoonLocal::jntToTaskJac(const JointVector &qDeg, SpoonTaskJacobian &J) const
 {
+    LinkFrames frames;
+    m_fk.jntToFrames(qDeg, frames);
+    taskJacobian(frames, m_fk.spoonFromFrames(frames), J);
+}
+
+void IkSolverSpoonLocal::taskJacobian(const LinkFrames &frames, const SpoonPose &pose, SpoonTaskJacobian &J) const
+{
     SpoonJacobian full;
-    m_jacobian.jntToJac(qDeg, full);
-    const SpoonPose pose = m_fk.jntToSpoon(qDeg);
+    m_jacobian.framesToJac(frames, full);
     Eigen::Vector3d outward(pose.tipMm.x(), pose.tipMm.y(), 0.0);
     if (outward.norm() < 1e-9)
-        outward = Eigen::Vector3d(std::cos(degToRad(qDeg[0])), std::sin(degToRad(qDeg[0])), 0.0);
+        outward = Eigen::Vector3d(frames[1].linear()(0, 0), frames[1].linear()(1, 0), 0.0);
     // Turning the handle about outward x z raises it: pitch rate = omega . (outward x z).
     const Eigen::Vector3d pitchAxis = outward.normalized().cross(Eigen::Vector3d::UnitZ());
     J.topRows<3>() = full.topRows<3>();
@@ -53,25 +59,29 @@ Result<JointVector> IkSolverSpoonLocal::cartToJnt(const SpoonTarget &target, con
     m_lastUsedFallback = false;
     JointVector q = seedDeg;
     for (m_lastIterations = 0; m_lastIterations <= kMaxIterations; ++m_lastIterations) {
-        const SpoonPose pose = m_fk.jntToSpoon(q);
+        // One FK per step gives both the residual and the Jacobian.
+        LinkFrames frames;
+        m_fk.jntToFrames(q, frames);
+        const SpoonPose pose = m_fk.spoonFromFrames(frames);
         Eigen::Vector4d error;
         error.head<3>() = target.tipMm - pose.tipMm;
         error[3] = degToRad(pitchDifferenceDeg(target.pitchDeg, pose.pitchDeg));
-        if (error.head<3>().norm() < kToleranceMm && std::abs(radToDeg(error[3])) < kToleranceDeg) {
-            if (withinLimits(q))
-                return q;
+        const bool converged = error.head<3>().norm() < kToleranceMm && std::abs(radToDeg(error[3])) < kToleranceDeg;
+        if ((converged && !withinLimits(q)) || (!converged && m_lastIterations == kMaxIterations))
             break;
-        }
-        if (m_lastIterations == kMaxIterations)
-            break;
-        SpoonTaskJacobian J;
-        jntToTaskJac(q, J);
+        taskJacobian(frames, pose, m_lastJacobian);
+        if (converged)
+            return q;
+        const SpoonTaskJacobian &J = m_lastJacobian;
         const Eigen::Matrix4d JJt = J * J.transpose() + kDamping * kDamping * Eigen::Matrix4d::Identity();
         const Eigen::Matrix<double, kJointCount, 1> stepRad = J.transpose() * JJt.ldlt().solve(error);
         q += stepRad * (180.0 / kPi);
     }
     m_lastUsedFallback = true;
-    return m_global.cartToJnt(target, seedDeg);
+    Result<JointVector> global = m_global.cartToJnt(target, seedDeg);
+    if (global)
+        jntToTaskJac(*global, m_lastJacobian);
+    return global;
 }
 
 } // namespace spoonbot

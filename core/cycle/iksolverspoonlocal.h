@@ -32,6 +32,8 @@ public:
     //! Task Jacobian at qDeg (pitch row = angular velocity about outward x z).
     void jntToTaskJac(const JointVector &qDeg, SpoonTaskJacobian &J) const;
 
+    //! Task Jacobian at the last solution returned.
+    const SpoonTaskJacobian &lastTaskJacobian() const { return m_lastJacobian; }
     //! Newton steps of the last solve (0 if the seed already fitted).
     int lastIterations() const { return m_lastIterations; }
     //! The last solve needed the global solver.
@@ -40,11 +42,13 @@ public:
 
 private:
     bool withinLimits(const JointVector &qDeg) const;
+    void taskJacobian(const LinkFrames &frames, const SpoonPose &pose, SpoonTaskJacobian &J) const;
 
     FkSolverDh m_fk;
     JacobianSolverDh m_jacobian;
     IkSolverSpoonSearch m_global;
     std::array<JointLimits, kJointCount> m_limits{};
+    SpoonTaskJacobian m_lastJacobian = SpoonTaskJacobian::Zero();
     int m_lastIterations = 0;
     bool m_lastUsedFallback = false;
 };

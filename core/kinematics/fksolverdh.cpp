@@ -26,35 +26,33 @@ FkSolverDh::FkSolverDh(const RobotModel &model)
     m_T_link5_tool.translation() = tool.tipMm;
 }
 
-Eigen::Isometry3d FkSolverDh::linkTransform(int i, double qDeg) const
-{
-    const Link &l = m_links[static_cast<std::size_t>(i)];
-    const double theta = degToRad(qDeg) + l.thetaOffsetRad;
-    const double ct = std::cos(theta);
-    const double st = std::sin(theta);
-    Eigen::Isometry3d A;
-    A.matrix() << ct, -st * l.cosAlpha, st * l.sinAlpha, l.aMm * ct,
-                  st, ct * l.cosAlpha, -ct * l.sinAlpha, l.aMm * st,
-                  0.0, l.sinAlpha, l.cosAlpha, l.dMm,
-                  0.0, 0.0, 0.0, 1.0;
-    return A;
-}
-
 void FkSolverDh::jntToFrames(const JointVector &qDeg, LinkFrames &T_base_link) const
 {
     T_base_link[0] = Eigen::Isometry3d::Identity();
     for (int i = 0; i < kJointCount; ++i) {
+        const Link &l = m_links[static_cast<std::size_t>(i)];
+        const double theta = degToRad(qDeg[i]) + l.thetaOffsetRad;
+        const double ct = std::cos(theta);
+        const double st = std::sin(theta);
         const auto at = static_cast<std::size_t>(i);
-        T_base_link[at + 1] = T_base_link[at] * linkTransform(i, qDeg[i]);
+        const auto R = T_base_link[at].linear();
+        // T * Rz(theta) Tz(d) Tx(a) Rx(alpha) column by column: 30 multiplications instead of a
+        // general 4x4 product, and this runs several times per IK step.
+        const Eigen::Vector3d x = ct * R.col(0) + st * R.col(1);
+        const Eigen::Vector3d y = ct * R.col(1) - st * R.col(0);
+        const Eigen::Vector3d z = R.col(2);
+        Eigen::Isometry3d &next = T_base_link[at + 1];
+        next.linear().col(0) = x;
+        next.linear().col(1) = l.cosAlpha * y + l.sinAlpha * z;
+        next.linear().col(2) = l.cosAlpha * z - l.sinAlpha * y;
+        next.translation() = T_base_link[at].translation() + l.aMm * x + l.dMm * z;
+        next.makeAffine();
     }
 }
 
 Eigen::Isometry3d FkSolverDh::jntToCart(const JointVector &qDeg) const
 {
-    Eigen::Isometry3d T_base_link = Eigen::Isometry3d::Identity();
-    for (int i = 0; i < kJointCount; ++i)
-        T_base_link = T_base_link * linkTransform(i, qDeg[i]);
-    return T_base_link * m_T_link5_tool;
+    return jntToSpoon(qDeg).T_base_tool;
 }
 
 SpoonPose FkSolverDh::jntToSpoon(const JointVector &qDeg) const
@@ -67,7 +65,10 @@ SpoonPose FkSolverDh::jntToSpoon(const JointVector &qDeg) const
 SpoonPose FkSolverDh::spoonFromFrames(const LinkFrames &T_base_link) const
 {
     SpoonPose pose;
-    pose.T_base_tool = T_base_link[5] * m_T_link5_tool;
+    const Eigen::Isometry3d &T_base_link5 = T_base_link[5];
+    pose.T_base_tool.linear().noalias() = T_base_link5.linear() * m_T_link5_tool.linear();
+    pose.T_base_tool.translation() = T_base_link5 * m_T_link5_tool.translation();
+    pose.T_base_tool.makeAffine();
     pose.tipMm = pose.T_base_tool.translation();
     pose.upNormal = pose.T_base_tool.linear().col(2);
 

@@ -38,8 +38,6 @@ private:
         double thetaOffsetRad = 0.0; //!< [rad]
     };
 
-    Eigen::Isometry3d linkTransform(int i, double qDeg) const;
-
     std::array<Link, kJointCount> m_links{};
     Eigen::Isometry3d m_T_link5_tool = Eigen::Isometry3d::Identity();
 };

@@ -6,6 +6,11 @@ void JacobianSolverDh::jntToJac(const JointVector &qDeg, SpoonJacobian &J_base_t
 {
     LinkFrames T_base_link;
     m_fk.jntToFrames(qDeg, T_base_link);
+    framesToJac(T_base_link, J_base_tip);
+}
+
+void JacobianSolverDh::framesToJac(const LinkFrames &T_base_link, SpoonJacobian &J_base_tip) const
+{
     const Eigen::Vector3d p_base_tip = T_base_link[5] * m_fk.T_link5_tool().translation();
     for (int i = 0; i < kJointCount; ++i) {
         // Joint i turns about z of frame i (0-based: the frame before its link).

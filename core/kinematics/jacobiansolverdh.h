@@ -20,6 +20,9 @@ public:
 
     //! J_base_tip at joint angles qDeg [deg].
     void jntToJac(const JointVector &qDeg, SpoonJacobian &J_base_tip) const;
+    //! The same from frames already computed by FkSolverDh::jntToFrames() (solvers that need
+    //! the pose and the Jacobian at one configuration compute the frames once).
+    void framesToJac(const LinkFrames &T_base_link, SpoonJacobian &J_base_tip) const;
 
 private:
     FkSolverDh m_fk;
