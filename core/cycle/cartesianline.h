@@ -8,7 +8,8 @@
 // (OutOfReach / JointLimit from IK), comes near a singularity (Singular), makes IK jump to
 // another branch (Infeasible), or would need a joint beyond its rate limits (JointLimit).
 // The result is verified by FK between the nodes: on the line within kLineToleranceMm,
-// pitch within kPitchToleranceDeg (nodes are doubled until it is).
+// pitch within kPitchToleranceDeg (nodes are doubled until it is, and while a joint step
+// between nodes exceeds kMaxNodeStepDeg).
 
 #include "common/error.h"
 #include "cycle/cartesianpiece.h"
@@ -42,8 +43,8 @@ struct CartesianLineInput
 class CartesianLinePlanner
 {
 public:
-    static constexpr double kNodeSpacingMm = 5.0;     //!< [mm] first try of the node spacing
-    static constexpr int kMinIntervals = 4;
+    static constexpr double kNodeSpacingMm = 10.0;     //!< [mm] first try of the node spacing
+    static constexpr int kMinIntervals = 3;
     static constexpr int kMaxIntervals = 256;
     static constexpr double kLineToleranceMm = 0.01;   //!< [mm] verified distance from the line
     static constexpr double kPitchToleranceDeg = 0.01; //!< [deg] verified pitch deviation
@@ -73,6 +74,7 @@ private:
     std::array<JointLimits, kJointCount> m_limits{};
     int m_lastNodeCount = 0;
     int m_lastFallbacks = 0;
+    bool m_lastStepTooLarge = false; //!< solveNodes failed on a joint step above kMaxNodeStepDeg
 };
 
 } // namespace spoonbot

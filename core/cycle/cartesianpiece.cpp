@@ -1,5 +1,7 @@
 #include "cycle/cartesianpiece.h"
 
+#include "trajectory/metrics.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -15,22 +17,96 @@ CartesianPiece::CartesianPiece(std::vector<JointVector> nodesDeg, double lengthM
     m_secondDerivatives.assign(static_cast<std::size_t>(n), JointVector::Zero());
     if (n < 3)
         return;
-    // Natural spline on a uniform grid: M[i-1] + 4 M[i] + M[i+1] = 6 (q[i-1] - 2 q[i] + q[i+1]) / h^2,
-    // M[0] = M[n-1] = 0, solved by the Thomas algorithm for all joints at once.
+    // Not-a-knot spline on a uniform grid: M[i-1] + 4 M[i] + M[i+1] = 6 (q[i-1] - 2 q[i] + q[i+1]) / h^2
+    // with q''' continuous across the second and the second-last node (M[0] = 2 M[1] - M[2], and so
+    // at the far end). Its error is O(h^4) up to the ends, where a natural spline's (M = 0) is
+    // O(h^2), so a line needs fewer IK nodes. Thomas algorithm, all joints at once.
     const double h2 = m_stepMm * m_stepMm;
+    const int last = n - 2; // interior unknowns 1..last
     std::vector<double> c(static_cast<std::size_t>(n), 0.0);
     std::vector<JointVector> d(static_cast<std::size_t>(n), JointVector::Zero());
-    for (int i = 1; i < n - 1; ++i) {
+    for (int i = 1; i <= last; ++i) {
         const auto u = static_cast<std::size_t>(i);
         const JointVector r = 6.0 * (m_nodesDeg[u - 1] - 2.0 * m_nodesDeg[u] + m_nodesDeg[u + 1]) / h2;
-        const double denominator = 4.0 - c[u - 1];
-        c[u] = 1.0 / denominator;
-        d[u] = (r - d[u - 1]) / denominator;
+        const double lower = i == 1 || i == last ? 0.0 : 1.0;
+        const double upper = i == 1 || i == last ? 0.0 : 1.0;
+        const double denominator = (i == 1 || i == last ? 6.0 : 4.0) - lower * c[u - 1];
+        c[u] = upper / denominator;
+        d[u] = (r - lower * d[u - 1]) / denominator;
     }
-    for (int i = n - 2; i >= 1; --i) {
+    for (int i = last; i >= 1; --i) {
         const auto u = static_cast<std::size_t>(i);
-        m_secondDerivatives[u] = d[u] - c[u] * m_secondDerivatives[u + 1];
+        m_secondDerivatives[u] = d[u] - c[u] * m_secondDerivatives[u + 1]; // M[n-1] is still 0 here
     }
+    const auto end = static_cast<std::size_t>(n - 1);
+    if (n == 3) { // one parabola through the three nodes
+        m_secondDerivatives[0] = m_secondDerivatives[end] = m_secondDerivatives[1];
+        return;
+    }
+    m_secondDerivatives[0] = 2.0 * m_secondDerivatives[1] - m_secondDerivatives[2];
+    m_secondDerivatives[end] = 2.0 * m_secondDerivatives[end - 1] - m_secondDerivatives[end - 2];
+}
+
+void CartesianPiece::intervalCoefficients(std::size_t i, JointVector &b, JointVector &c) const
+{
+    // Cubic on [0, h] with q''(0) = m0, q''(h) = m1 and the node values at both ends.
+    const double h = m_stepMm;
+    const JointVector &m0 = m_secondDerivatives[i];
+    const JointVector &m1 = m_secondDerivatives[i + 1];
+    b = (m_nodesDeg[i + 1] - m_nodesDeg[i]) / h - h * (2.0 * m0 + m1) / 6.0;
+    c = (m1 - m0) / (6.0 * h);
+}
+
+CartesianPieceBounds CartesianPiece::bounds() const
+{
+    // Largest |dq/ds|, |d2q/ds2|, |d3q/ds3| over the path [deg/mm^k].
+    JointVector d1 = JointVector::Zero();
+    JointVector d2 = JointVector::Zero();
+    JointVector d3 = JointVector::Zero();
+    CartesianPieceBounds out;
+    out.lowestDeg = m_nodesDeg.front().cwiseMin(m_nodesDeg.back());
+    out.highestDeg = m_nodesDeg.front().cwiseMax(m_nodesDeg.back());
+    const double h = m_stepMm;
+    for (std::size_t i = 0; i + 1 < m_nodesDeg.size(); ++i) {
+        JointVector b;
+        JointVector c;
+        intervalCoefficients(i, b, c);
+        const JointVector &m0 = m_secondDerivatives[i];
+        for (int j = 0; j < kJointCount; ++j) {
+            // dq/ds = b + m0 x + 3c x^2 on [0, h]: its ends, its vertex, and its roots (where q peaks).
+            const auto slope = [&](double x) { return b[j] + x * (m0[j] + 3.0 * c[j] * x); };
+            const auto consider = [&](double x) {
+                if (!(x > 0.0 && x < h))
+                    return;
+                d1[j] = std::max(d1[j], std::abs(slope(x)));
+                const double q = m_nodesDeg[i][j] + x * (b[j] + x * (0.5 * m0[j] + x * c[j]));
+                out.lowestDeg[j] = std::min(out.lowestDeg[j], q);
+                out.highestDeg[j] = std::max(out.highestDeg[j], q);
+            };
+            d1[j] = std::max({d1[j], std::abs(slope(0.0)), std::abs(slope(h))});
+            const double A = 3.0 * c[j];
+            if (A != 0.0) {
+                consider(-m0[j] / (2.0 * A));
+                const double discriminant = m0[j] * m0[j] - 4.0 * A * b[j];
+                if (discriminant >= 0.0) {
+                    consider((-m0[j] + std::sqrt(discriminant)) / (2.0 * A));
+                    consider((-m0[j] - std::sqrt(discriminant)) / (2.0 * A));
+                }
+            } else if (m0[j] != 0.0) {
+                consider(-b[j] / m0[j]);
+            }
+            d2[j] = std::max({d2[j], std::abs(m0[j]), std::abs(m_secondDerivatives[i + 1][j])});
+            d3[j] = std::max(d3[j], std::abs(6.0 * c[j]));
+        }
+    }
+    const JointMetrics path = computeJointMetrics(m_timing, 0);
+    const double v = path.velocity.value;
+    const double a = path.acceleration.value;
+    const double jerk = path.jerk.value;
+    out.velocityDegS = d1 * v;
+    out.accelDegS2 = d2 * (v * v) + d1 * a;
+    out.jerkDegS3 = d3 * (v * v * v) + 3.0 * d2 * (v * a) + d1 * jerk;
+    return out;
 }
 
 CartesianPiece::SplineValue CartesianPiece::splineAt(double sMm) const
@@ -41,12 +117,10 @@ CartesianPiece::SplineValue CartesianPiece::splineAt(double sMm) const
     const double h = m_stepMm;
     const double x = std::clamp(sMm - i * h, 0.0, h);
     const JointVector &q0 = m_nodesDeg[u];
-    const JointVector &q1 = m_nodesDeg[u + 1];
     const JointVector &m0 = m_secondDerivatives[u];
-    const JointVector &m1 = m_secondDerivatives[u + 1];
-    // Cubic on [0, h]: q0 + b x + m0/2 x^2 + (m1 - m0)/(6h) x^3.
-    const JointVector b = (q1 - q0) / h - h * (2.0 * m0 + m1) / 6.0;
-    const JointVector cubic = (m1 - m0) / (6.0 * h);
+    JointVector b;
+    JointVector cubic;
+    intervalCoefficients(u, b, cubic);
     SplineValue v;
     v.q = q0 + x * (b + x * (0.5 * m0 + x * cubic));
     v.d1 = b + x * (m0 + 3.0 * x * cubic);

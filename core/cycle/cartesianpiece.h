@@ -12,6 +12,17 @@
 
 namespace spoonbot {
 
+//! What a Cartesian piece can reach, per joint: the exact position range, and upper bounds
+//! of the rates (every chain-rule term at its own worst, so never below the true peak).
+struct CartesianPieceBounds
+{
+    JointVector lowestDeg = JointVector::Zero();   //!< [deg] exact
+    JointVector highestDeg = JointVector::Zero();  //!< [deg] exact
+    JointVector velocityDegS = JointVector::Zero(); //!< [deg/s] >= max |v|
+    JointVector accelDegS2 = JointVector::Zero();  //!< [deg/s^2] >= max |a|
+    JointVector jerkDegS3 = JointVector::Zero();   //!< [deg/s^3] >= max |j|
+};
+
 class CartesianPiece
 {
 public:
@@ -31,6 +42,10 @@ public:
     JointVector configurationAt(double sMm) const { return splineAt(sMm).q; }
     //! The profile that times the path.
     const ProfileSpec &timingProfile() const { return m_timing.input().profile; }
+    //! From the spline's exact extremes of q and its first three s-derivatives on every
+    //! interval and the timing's exact peaks of s_dot, s_ddot, s_dddot: cheap enough to check
+    //! every line against the limits before any sampling.
+    CartesianPieceBounds bounds() const;
     //! The IK configurations the spline interpolates.
     const std::vector<JointVector> &nodesDeg() const { return m_nodesDeg; }
 
@@ -40,6 +55,8 @@ private:
         JointVector q, d1, d2, d3; //!< q(s) [deg] and its s-derivatives [deg/mm^k]
     };
     SplineValue splineAt(double sMm) const;
+    //! The spline on interval i as q0 + b x + m0/2 x^2 + c x^3, x in [0, step] [mm].
+    void intervalCoefficients(std::size_t i, JointVector &b, JointVector &c) const;
 
     std::vector<JointVector> m_nodesDeg;
     std::vector<JointVector> m_secondDerivatives; //!< q''(s) at the nodes [deg/mm^2]

@@ -29,6 +29,29 @@ PeakThresholds refineNearLimits(const std::array<JointLimits, kJointCount> &limi
 
 bool above(double value, double limit) { return value > limit + kLimitSlack * std::abs(limit) + 1e-12; }
 
+//! A Cartesian piece whose bounds (cartesianpiece.h) keep every limit cannot break one and is
+//! not sampled; lines are slow, so this is the usual case.
+bool boundsKeepLimits(const SegmentMotion &motion, const std::array<JointLimits, kJointCount> &limits, int rates)
+{
+    const auto *piece = std::get_if<CartesianPiece>(&motion);
+    if (!piece)
+        return false;
+    const CartesianPieceBounds b = piece->bounds();
+    for (int j = 0; j < kJointCount; ++j) {
+        const JointLimits &l = limits[static_cast<std::size_t>(j)];
+        const std::array<std::pair<double, double>, 3> rateChecks{
+            {{b.velocityDegS[j], l.maxVelocityDegS}, {b.accelDegS2[j], l.maxAccelDegS2}, {b.jerkDegS3[j], l.maxJerkDegS3}}};
+        if (above(b.highestDeg[j], l.maxDeg) || above(-b.lowestDeg[j], -l.minDeg))
+            return false;
+        for (int m = 1; m <= rates; ++m) {
+            const auto &[bound, limit] = rateChecks[static_cast<std::size_t>(m - 1)];
+            if (above(bound, limit))
+                return false;
+        }
+    }
+    return true;
+}
+
 } // namespace
 
 int boundedRates(const SegmentMotion &motion)
@@ -46,8 +69,10 @@ std::vector<LimitViolation> findLimitViolations(const JointPlan &plan,
     std::vector<LimitViolation> out;
     const PeakThresholds thresholds = refineNearLimits(limits);
     for (const PlanSegment &segment : plan.segments()) {
-        const MotionPeaks peaks = scanMotionPeaks(segment.motion, thresholds);
         const int rates = boundedRates(segment.motion);
+        if (boundsKeepLimits(segment.motion, limits, rates))
+            continue;
+        const MotionPeaks peaks = scanMotionPeaks(segment.motion, thresholds);
         for (int joint = 0; joint < kJointCount; ++joint) {
             const auto u = static_cast<std::size_t>(joint);
             const JointLimits &l = limits[u];

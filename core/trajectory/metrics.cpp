@@ -199,43 +199,50 @@ std::string LimitViolation::toString() const
         + formatNumber(limit, 6) + " " + unit;
 }
 
+JointMetrics computeJointMetrics(const Trajectory &tr, int joint, std::vector<LimitViolation> *violations)
+{
+    JointMetrics jm;
+    const double durationS = tr.durationS();
+    const bool polynomial = tr.input().profile.kind == ProfileKind::Polynomial;
+    const CriticalPoints critical = polynomial ? criticalPointsOf(tr, joint) : CriticalPoints{};
+    const auto peakOf = [&](int order, double sign) {
+        const auto f = [&](double t) {
+            const double x = rateOf(tr.jointAt(joint, t), order);
+            return order == 0 ? sign * x : std::abs(x);
+        };
+        const Extremum e = polynomial ? maximumAt(f, critical[static_cast<std::size_t>(order)], durationS)
+                                      : findMaximum(f, 0.0, durationS, kMetricIntervals);
+        return Peak{sign * e.value, e.t};
+    };
+    jm.velocity = peakOf(1, 1.0);
+    jm.acceleration = peakOf(2, 1.0);
+    jm.jerk = peakOf(3, 1.0);
+    jm.highestPosition = peakOf(0, 1.0);
+    jm.lowestPosition = peakOf(0, -1.0);
+    jm.start = tr.jointAt(joint, 0.0);
+    jm.middle = tr.jointAt(joint, 0.5 * durationS);
+    jm.end = tr.jointAt(joint, durationS);
+    if (!violations)
+        return jm;
+
+    const JointLimits &limits = tr.input().limits[static_cast<std::size_t>(joint)];
+    if (jm.highestPosition.value > limits.maxDeg + kLimitSlack) {
+        violations->push_back(LimitViolation{joint, LimitQuantity::Position, jm.highestPosition.value, limits.maxDeg,
+                                             jm.highestPosition.tS, false});
+    }
+    if (jm.lowestPosition.value < limits.minDeg - kLimitSlack) {
+        violations->push_back(LimitViolation{joint, LimitQuantity::Position, jm.lowestPosition.value, limits.minDeg,
+                                             jm.lowestPosition.tS, false});
+    }
+    addRateViolations(tr, joint, jm, *violations);
+    return jm;
+}
+
 TrajectoryMetrics computeMetrics(const Trajectory &tr)
 {
     TrajectoryMetrics metrics;
-    const double durationS = tr.durationS();
-    const bool polynomial = tr.input().profile.kind == ProfileKind::Polynomial;
-    for (int i = 0; i < kJointCount; ++i) {
-        JointMetrics &jm = metrics.joints[static_cast<std::size_t>(i)];
-        const CriticalPoints critical = polynomial ? criticalPointsOf(tr, i) : CriticalPoints{};
-        const auto peakOf = [&](int order, double sign) {
-            const auto f = [&](double t) {
-                const double x = rateOf(tr.jointAt(i, t), order);
-                return order == 0 ? sign * x : std::abs(x);
-            };
-            const Extremum e = polynomial ? maximumAt(f, critical[static_cast<std::size_t>(order)], durationS)
-                                          : findMaximum(f, 0.0, durationS, kMetricIntervals);
-            return Peak{sign * e.value, e.t};
-        };
-        jm.velocity = peakOf(1, 1.0);
-        jm.acceleration = peakOf(2, 1.0);
-        jm.jerk = peakOf(3, 1.0);
-        jm.highestPosition = peakOf(0, 1.0);
-        jm.lowestPosition = peakOf(0, -1.0);
-        jm.start = tr.jointAt(i, 0.0);
-        jm.middle = tr.jointAt(i, 0.5 * durationS);
-        jm.end = tr.jointAt(i, durationS);
-
-        const JointLimits &limits = tr.input().limits[static_cast<std::size_t>(i)];
-        if (jm.highestPosition.value > limits.maxDeg + kLimitSlack) {
-            metrics.violations.push_back(LimitViolation{i, LimitQuantity::Position, jm.highestPosition.value,
-                                                        limits.maxDeg, jm.highestPosition.tS, false});
-        }
-        if (jm.lowestPosition.value < limits.minDeg - kLimitSlack) {
-            metrics.violations.push_back(LimitViolation{i, LimitQuantity::Position, jm.lowestPosition.value,
-                                                        limits.minDeg, jm.lowestPosition.tS, false});
-        }
-        addRateViolations(tr, i, jm, metrics.violations);
-    }
+    for (int i = 0; i < kJointCount; ++i)
+        metrics.joints[static_cast<std::size_t>(i)] = computeJointMetrics(tr, i, &metrics.violations);
     return metrics;
 }
 

@@ -59,5 +59,8 @@ struct TrajectoryMetrics
 //! Other shapes: dense sampling (1024 intervals) with golden-section refinement. Peaks to
 //! ~1e-10 relative either way.
 TrajectoryMetrics computeMetrics(const Trajectory &trajectory);
+//! One joint (0-based) of computeMetrics; its violations are appended to `violations` if given.
+JointMetrics computeJointMetrics(const Trajectory &trajectory, int joint,
+                                 std::vector<LimitViolation> *violations = nullptr);
 
 } // namespace spoonbot

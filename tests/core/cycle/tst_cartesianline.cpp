@@ -3,6 +3,7 @@
 
 #include "common/testmain.h"
 #include "cycle/cartesianline.h"
+#include "cycle/planlimits.h"
 #include "robot/robotconfig.h"
 
 #include <QtTest/QTest>
@@ -70,6 +71,46 @@ private slots:
         QVERIFY((fk.jntToSpoon(piece->at(piece->durationS()).q).tipMm - in.goalMm).norm() < 1e-6);
         QVERIFY(piece->at(0.0).v.isZero(1e-12));
         QVERIFY(piece->at(piece->durationS()).v.isZero(1e-9));
+    }
+
+    void boundsCoverTheSampledMotion_data() { tipStaysOnTheLine_data(); }
+    void boundsCoverTheSampledMotion()
+    {
+        QFETCH(double, dx);
+        QFETCH(double, dy);
+        QFETCH(double, dz);
+        QFETCH(QString, profile);
+        const RobotModel model = defaultRobotModel();
+        CartesianLinePlanner planner(model);
+        CartesianLineInput in;
+        in.startDeg = exampleBowl();
+        in.goalMm = FkSolverDh(model).jntToSpoon(exampleBowl()).tipMm + Eigen::Vector3d(dx, dy, dz);
+        in.profile = *parseProfile(profile.toStdString());
+        in.limits = PathLimits{30.0, 100.0, 1000.0};
+        const Result<CartesianPiece> piece = planner.planLine(in);
+        QVERIFY2(piece.ok(), piece.error().message.c_str());
+        const CartesianPieceBounds bounds = piece->bounds();
+        const int rates = boundedRates(SegmentMotion(*piece));
+        JointVector lowest = piece->at(0.0).q;
+        JointVector highest = lowest;
+        JointVector fastest = JointVector::Zero();
+        for (double t = 0.0; t <= piece->durationS(); t += 1e-4) {
+            const JointState s = piece->at(t);
+            lowest = lowest.cwiseMin(s.q);
+            highest = highest.cwiseMax(s.q);
+            fastest = fastest.cwiseMax(s.v.cwiseAbs());
+            for (int j = 0; j < kJointCount; ++j) {
+                QVERIFY(std::abs(s.v[j]) <= bounds.velocityDegS[j] * (1.0 + 1e-12));
+                QVERIFY(std::abs(s.a[j]) <= bounds.accelDegS2[j] * (1.0 + 1e-12));
+                QVERIFY(rates < 3 || std::abs(s.j[j]) <= bounds.jerkDegS3[j] * (1.0 + 1e-12));
+            }
+        }
+        // The position range is exact, not a bound: the dense samples reach it.
+        QVERIFY((lowest - bounds.lowestDeg).cwiseAbs().maxCoeff() < 1e-6);
+        QVERIFY((highest - bounds.highestDeg).cwiseAbs().maxCoeff() < 1e-6);
+        // Useful as a bound: within a few times the true velocity peak of the moving joints.
+        for (int j = 0; j < kJointCount; ++j)
+            QVERIFY(bounds.velocityDegS[j] <= 3.0 * fastest[j] + 1e-9);
     }
 
     void unreachableLinesFailWithTheReason_data()
