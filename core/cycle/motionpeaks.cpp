@@ -4,6 +4,8 @@
 #include "trajectory/peaksearch.h"
 
 #include <cmath>
+#include <optional>
+#include <utility>
 
 namespace spoonbot {
 
@@ -91,6 +93,44 @@ MotionPeaks quinticPeaks(const QuinticPiece &piece)
     return peaks;
 }
 
+//! Exact peaks of a rest-to-rest polynomial trajectory. Every joint follows one shape there,
+//! q = q0 + delta s(t) (its coefficients are linear in start and goal), so the exact peaks of
+//! the joint that moves most (computeJointMetrics) scale to all the others.
+std::optional<MotionPeaks> sharedShapePeaks(const Trajectory &tr)
+{
+    const TrajectoryInput &in = tr.input();
+    if (in.profile.kind != ProfileKind::Polynomial || !in.boundary.isRest())
+        return std::nullopt;
+    const JointVector delta = in.goalDeg - in.startDeg;
+    int reference = 0;
+    const double largest = delta.cwiseAbs().maxCoeff(&reference);
+    MotionPeaks peaks;
+    if (largest == 0.0) {
+        for (int j = 0; j < kJointCount; ++j)
+            peaks.highest[static_cast<std::size_t>(j)] = peaks.lowest[static_cast<std::size_t>(j)] = Peak{in.startDeg[j], 0.0};
+        return peaks;
+    }
+    const JointMetrics m = computeJointMetrics(tr, reference);
+    const double q0 = in.startDeg[reference];
+    // Extremes of the shape s = (q - q0) / delta and where they occur.
+    Peak sHigh{(m.highestPosition.value - q0) / delta[reference], m.highestPosition.tS};
+    Peak sLow{(m.lowestPosition.value - q0) / delta[reference], m.lowestPosition.tS};
+    if (sHigh.value < sLow.value)
+        std::swap(sHigh, sLow);
+    for (int j = 0; j < kJointCount; ++j) {
+        const auto u = static_cast<std::size_t>(j);
+        const double scale = std::abs(delta[j]) / largest;
+        const Peak &up = delta[j] >= 0.0 ? sHigh : sLow;
+        const Peak &down = delta[j] >= 0.0 ? sLow : sHigh;
+        peaks.highest[u] = Peak{in.startDeg[j] + delta[j] * up.value, up.tS};
+        peaks.lowest[u] = Peak{in.startDeg[j] + delta[j] * down.value, down.tS};
+        peaks.velocity[u] = Peak{m.velocity.value * scale, m.velocity.tS};
+        peaks.acceleration[u] = Peak{m.acceleration.value * scale, m.acceleration.tS};
+        peaks.jerk[u] = Peak{m.jerk.value * scale, m.jerk.tS};
+    }
+    return peaks;
+}
+
 } // namespace
 
 MotionPeaks scanMotionPeaks(const SegmentMotion &motion)
@@ -104,6 +144,10 @@ MotionPeaks scanMotionPeaks(const SegmentMotion &motion, const PeakThresholds &r
 {
     if (const auto *quintic = std::get_if<QuinticPiece>(&motion))
         return quinticPeaks(*quintic);
+    if (const auto *trajectory = std::get_if<Trajectory>(&motion)) {
+        if (std::optional<MotionPeaks> exact = sharedShapePeaks(*trajectory))
+            return *exact;
+    }
     constexpr int n = kPeakIntervals;
     const double durationS = motionDurationS(motion);
     const double step = durationS / n;

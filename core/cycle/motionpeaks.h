@@ -1,8 +1,8 @@
 #pragma once
-// Peaks of every joint quantity over one segment motion. A quintic piece's peaks are exact
-// (its extrema are roots of its derivative polynomials); other motions are sampled densely,
-// then each sampled local maximum near the best one is refined by golden section
-// (trajectory/peaksearch.h), so a peak between samples is found, not missed.
+// Peaks of every joint quantity over one segment motion. A quintic piece's and a rest-to-rest
+// polynomial trajectory's peaks are exact (extrema at roots of the derivative polynomials);
+// other motions are sampled densely, then each sampled local maximum near the best one is
+// refined by golden section (trajectory/peaksearch.h), so a peak between samples is found.
 
 #include "cycle/jointplan.h"
 #include "trajectory/metrics.h"

@@ -157,6 +157,41 @@ private slots:
         expectWithinLimits(*plan, in.limits);
     }
 
+    void stopPeaksMatchTheTrajectoryMetrics_data()
+    {
+        QTest::addColumn<QString>("profile");
+        QTest::newRow("cubic") << "cubic";
+        QTest::newRow("quintic") << "quintic";
+        QTest::newRow("nonic") << "nonic";
+        QTest::newRow("poly:6") << "poly:6";
+    }
+    void stopPeaksMatchTheTrajectoryMetrics()
+    {
+        // The stop-mode peaks scale one joint's exact peaks to the others; computeMetrics finds
+        // every joint's own roots, independently.
+        QFETCH(QString, profile);
+        ViaInput in = paperWaypoints(ViaMode::Stop);
+        in.profile = *parseProfile(profile.toStdString());
+        const Result<JointPlan> plan = planVia(in);
+        QVERIFY2(plan.ok(), plan.error().message.c_str());
+        for (const PlanSegment &segment : plan->segments()) {
+            const MotionPeaks p = scanMotionPeaks(segment.motion);
+            const TrajectoryMetrics m = computeMetrics(std::get<Trajectory>(segment.motion));
+            for (int j = 0; j < kJointCount; ++j) {
+                const auto u = static_cast<std::size_t>(j);
+                const JointMetrics &jm = m.joints[u];
+                const std::array<std::pair<double, double>, 5> pairs{{{p.highest[u].value, jm.highestPosition.value},
+                                                                      {p.lowest[u].value, jm.lowestPosition.value},
+                                                                      {p.velocity[u].value, jm.velocity.value},
+                                                                      {p.acceleration[u].value, jm.acceleration.value},
+                                                                      {p.jerk[u].value, jm.jerk.value}}};
+                for (const auto &[scaled, own] : pairs)
+                    QVERIFY2(std::abs(scaled - own) <= 1e-9 * (1.0 + std::abs(own)), qPrintable(QString("joint %1: %2 vs %3").arg(j + 1).arg(scaled).arg(own)));
+                QVERIFY(std::abs(p.velocity[u].tS - jm.velocity.tS) < 1e-9 || jm.velocity.value < 1e-12);
+            }
+        }
+    }
+
     void phasesNameTheSegments()
     {
         ViaInput in = paperWaypoints(ViaMode::Smooth);
