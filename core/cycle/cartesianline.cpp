@@ -58,7 +58,11 @@ Result<std::vector<JointVector>> CartesianLinePlanner::solveNodes(const Cartesia
         const SpoonTarget target{start.tipMm + sMm * direction, start.pitchDeg};
         // Built only for an error: formatting costs more than a node's IK.
         const auto where = [&] { return "at s = " + formatNumber(sMm, 6) + " mm " + point(target.tipMm); };
-        Result<JointVector> q = m_ik.cartToJnt(target, nodes.back());
+        // Seeded by extrapolating the last two nodes: that lands O(h^2) from the solution
+        // instead of O(h), so Newton needs about one step less; the joint step below is still
+        // measured from the last node.
+        const JointVector seed = k >= 2 ? JointVector(2.0 * nodes[nodes.size() - 1] - nodes[nodes.size() - 2]) : nodes.back();
+        Result<JointVector> q = m_ik.cartToJnt(target, seed);
         if (!q)
             return lineError(in, q.error(), where());
         m_lastFallbacks += m_ik.lastUsedFallback() ? 1 : 0;

@@ -1,6 +1,7 @@
 #include "cycle/cartesianpiece.h"
 
 #include "trajectory/metrics.h"
+#include "trajectory/polynomialbasis.h"
 
 #include <algorithm>
 #include <cmath>
@@ -57,6 +58,21 @@ void CartesianPiece::intervalCoefficients(std::size_t i, JointVector &b, JointVe
     c = (m1 - m0) / (6.0 * h);
 }
 
+std::array<double, 3> CartesianPiece::timingPeaks() const
+{
+    // A rest-to-rest polynomial's peaks are its order's factors times L / T^m (exact, and all
+    // the lines of a cycle use one); other shapes are searched.
+    const ProfileSpec &profile = timingProfile();
+    if (profile.kind == ProfileKind::Polynomial) {
+        const RestPeakFactors &f = PolynomialBasis::instance().restPeaks(profile.order);
+        const double perS = 1.0 / durationS();
+        return {f.velocity * m_lengthMm * perS, f.acceleration * m_lengthMm * perS * perS,
+                f.jerk * m_lengthMm * perS * perS * perS};
+    }
+    const JointMetrics path = computeJointMetrics(m_timing, 0);
+    return {path.velocity.value, path.acceleration.value, path.jerk.value};
+}
+
 CartesianPieceBounds CartesianPiece::bounds() const
 {
     // Largest |dq/ds|, |d2q/ds2|, |d3q/ds3| over the path [deg/mm^k].
@@ -99,10 +115,7 @@ CartesianPieceBounds CartesianPiece::bounds() const
             d3[j] = std::max(d3[j], std::abs(6.0 * c[j]));
         }
     }
-    const JointMetrics path = computeJointMetrics(m_timing, 0);
-    const double v = path.velocity.value;
-    const double a = path.acceleration.value;
-    const double jerk = path.jerk.value;
+    const auto [v, a, jerk] = timingPeaks();
     out.velocityDegS = d1 * v;
     out.accelDegS2 = d2 * (v * v) + d1 * a;
     out.jerkDegS3 = d3 * (v * v * v) + 3.0 * d2 * (v * a) + d1 * jerk;

@@ -8,6 +8,7 @@
 #include "common/types.h"
 #include "trajectory/trajectory.h"
 
+#include <array>
 #include <vector>
 
 namespace spoonbot {
@@ -55,6 +56,8 @@ private:
         JointVector q, d1, d2, d3; //!< q(s) [deg] and its s-derivatives [deg/mm^k]
     };
     SplineValue splineAt(double sMm) const;
+    //! Exact peaks of s_dot [mm/s], |s_ddot| [mm/s^2] and |s_dddot| [mm/s^3].
+    std::array<double, 3> timingPeaks() const;
     //! The spline on interval i as q0 + b x + m0/2 x^2 + c x^3, x in [0, step] [mm].
     void intervalCoefficients(std::size_t i, JointVector &b, JointVector &c) const;
 

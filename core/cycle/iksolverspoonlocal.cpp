@@ -74,7 +74,7 @@ Result<JointVector> IkSolverSpoonLocal::cartToJnt(const SpoonTarget &target, con
             return q;
         const SpoonTaskJacobian &J = m_lastJacobian;
         const Eigen::Matrix4d JJt = J * J.transpose() + kDamping * kDamping * Eigen::Matrix4d::Identity();
-        const Eigen::Matrix<double, kJointCount, 1> stepRad = J.transpose() * JJt.ldlt().solve(error);
+        const Eigen::Matrix<double, kJointCount, 1> stepRad = J.transpose() * JJt.llt().solve(error);
         q += stepRad * (180.0 / kPi);
     }
     m_lastUsedFallback = true;
