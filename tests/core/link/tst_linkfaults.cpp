@@ -186,6 +186,32 @@ private slots:
         QCOMPARE(again.first().first().value<PlanSummary>().planUnderruns, 0);
     }
 
+    void aLostStopIsNotResentAfterANewerClear()
+    {
+        // STOP's reply is lost; a STATUS shows the stop, the user clears, and CLEAR's reply
+        // marks the older STOP lost. Resending it then would stop the arm again behind the
+        // user's back: only the newest state command may be resent.
+        FaultyBench f(spoonbot::test::propertySeed());
+        SimBench &bench = f.bench;
+        QVERIFY(bench.connect());
+        QSignalSpy statuses(&bench.link, &RobotLink::telemetry);
+        QVERIFY(bench.runUntil([&] { return statuses.count() > 0; }, 200));
+        bench.run(50); // half way to the next STATUS, so it comes before STOP's reply timeout
+        FaultRates mute;
+        mute.dropPerByte = 1.0;
+        f.faults->setRates(FaultRates{}, mute);
+        bench.link.stop();
+        QVERIFY(bench.runUntil([&] { return bench.robot->firmwareState() == proto::State::Stopped; }, 10));
+        bench.run(2);
+        f.faults->setRates(FaultRates{}, FaultRates{});
+        QVERIFY(bench.runUntil([&] { return bench.link.state() == LinkState::Stopped; }, 60));
+        bench.link.clearFault();
+        QVERIFY(bench.runUntil([&] { return bench.link.state() == LinkState::Ready; }, 60));
+        bench.run(500);
+        QCOMPARE(bench.robot->firmwareState(), proto::State::Idle);
+        QCOMPARE(bench.link.state(), LinkState::Ready);
+    }
+
     void aCutCableHoldsTheRobotAndDisconnectsOnce()
     {
         FaultyBench f(spoonbot::test::propertySeed());
