@@ -5,6 +5,9 @@
 #include "hiltestsupport.h"
 #include "common/testmain.h"
 
+#include <array>
+#include <cmath>
+
 using namespace spoonbot::test;
 
 namespace {
@@ -13,11 +16,26 @@ constexpr double kHostTimeoutUs = 300000; //!< [us] PROTOCOL.md host-silence tim
 //! The firmware's 1 ms clock and the frame's last bytes arriving after its first [us].
 constexpr double kClockSlackUs = 2000;
 
-//! Start of the last frame whose pulse differs from the one before, on any joint [us].
-//! The harness reports changes only, so this is the last event.
+//! One timer tick [us]. The emulator now and then times one pulse a tick off the width the
+//! firmware set (seen: one frame of 1404.5 us on a joint commanded 1404.0 us before and after
+//! STOP), so a change of one tick is not a new width; the test ramp moves every joint by at
+//! least 2 us per frame.
+constexpr double kTimerTickUs = 0.5;
+
+//! Start of the last frame whose pulse differs from the one before by more than a timer
+//! tick, on any joint [us]. The harness reports changes only.
 double lastChangeUs(const QList<PwmEvent> &pwm)
 {
-    return pwm.isEmpty() ? -1.0 : pwm.last().tUs;
+    std::array<double, proto::kJointCount> previous;
+    previous.fill(-1.0);
+    double last = -1.0;
+    for (const PwmEvent &e : pwm) {
+        double &before = previous[static_cast<std::size_t>(e.joint)];
+        if (before < 0.0 || std::abs(e.pulseUs - before) > kTimerTickUs)
+            last = e.tUs;
+        before = e.pulseUs;
+    }
+    return last;
 }
 } // namespace
 
@@ -74,14 +92,12 @@ void TestHilSafety::stopLatchesWithinOneServoPeriod()
 
     // A width decided at a tick is emitted from the next frame on, so the setpoint of
     // the last tick before STOP may still appear in the frame after it; none decided
-    // after STOP may. The frame after the last change is the first that holds.
+    // after STOP may. The frame after the last change is the first that holds. Measured
+    // over 80 runs: 3.8-20.7 ms.
     const double lastNewUs = lastChangeUs(m_session->pwm()) - stopUs;
     qInfo("STOP -> last new pulse frame starts %.1f ms, first held frame %.1f ms after",
           lastNewUs / 1000.0, (lastNewUs + kFrameUs) / 1000.0);
-    // Seen once in ~10 runs: 37 ms, i.e. one tick after STOP still decided a new width (STOP
-    // not yet parsed at that tick). Bounded at two frames until the firmware parses STOP ahead
-    // of the tick; see the closing note of the founding session.
-    QVERIFY2(lastNewUs <= 2 * kFrameUs,
+    QVERIFY2(lastNewUs <= kFrameUs + kClockSlackUs,
              qPrintable(QStringLiteral("pulses changed %1 ms after STOP").arg(lastNewUs / 1000.0)));
     // Held, not unpowered: every joint still pulses.
     for (int j = 0; j < proto::kJointCount; ++j)
@@ -113,13 +129,13 @@ void TestHilSafety::hostSilenceHoldsAndFaults()
     QVERIFY(m_session->waitUntilUs(lastHostUs + 800000.0));
     // The controller holds from the first tick at or after 300 ms of silence (1 ms
     // clock); the width of the tick before it is emitted one frame later. Measured
-    // spread is 300-332 ms, so the bound allows one frame of tick phase beyond that.
+    // spread over 80 runs: 300.5-320.1 ms.
     const double lastNewUs = lastChangeUs(m_session->pwm()) - lastHostUs;
     qInfo("host silent -> last new pulse frame starts %.1f ms, first held frame %.1f ms after",
           lastNewUs / 1000.0, (lastNewUs + kFrameUs) / 1000.0);
     QVERIFY2(lastNewUs > kHostTimeoutUs - 2 * kFrameUs,
              "the arm must keep moving until the timeout (setpoints were buffered)");
-    QVERIFY2(lastNewUs <= kHostTimeoutUs + 2 * kFrameUs + kClockSlackUs,
+    QVERIFY2(lastNewUs <= kHostTimeoutUs + kFrameUs + kClockSlackUs,
              qPrintable(QStringLiteral("still moving %1 ms after the host fell silent")
                             .arg(lastNewUs / 1000.0)));
     for (int j = 0; j < proto::kJointCount; ++j)
