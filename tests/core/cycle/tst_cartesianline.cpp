@@ -19,6 +19,21 @@ JointVector exampleBowl()
     return q;
 }
 
+//! The line of the current tipStaysOnTheLine row from the example bowl pose, 30 mm/s.
+CartesianLineInput rowLine(const FkSolverDh &fk)
+{
+    QFETCH(double, dx);
+    QFETCH(double, dy);
+    QFETCH(double, dz);
+    QFETCH(QString, profile);
+    CartesianLineInput in;
+    in.startDeg = exampleBowl();
+    in.goalMm = fk.jntToSpoon(exampleBowl()).tipMm + Eigen::Vector3d(dx, dy, dz);
+    in.profile = *parseProfile(profile.toStdString());
+    in.limits = PathLimits{30.0, 100.0, 1000.0};
+    return in;
+}
+
 } // namespace
 
 class TestCartesianLine : public QObject
@@ -39,19 +54,11 @@ private slots:
     }
     void tipStaysOnTheLine()
     {
-        QFETCH(double, dx);
-        QFETCH(double, dy);
-        QFETCH(double, dz);
-        QFETCH(QString, profile);
         const RobotModel model = defaultRobotModel();
         CartesianLinePlanner planner(model);
         const FkSolverDh fk(model);
         const SpoonPose start = fk.jntToSpoon(exampleBowl());
-        CartesianLineInput in;
-        in.startDeg = exampleBowl();
-        in.goalMm = start.tipMm + Eigen::Vector3d(dx, dy, dz);
-        in.profile = *parseProfile(profile.toStdString());
-        in.limits = PathLimits{30.0, 100.0, 1000.0};
+        const CartesianLineInput in = rowLine(fk);
         const Result<CartesianPiece> piece = planner.planLine(in);
         QVERIFY2(piece.ok(), piece.error().message.c_str());
         const Eigen::Vector3d direction = (in.goalMm - start.tipMm).normalized();
@@ -76,18 +83,9 @@ private slots:
     void boundsCoverTheSampledMotion_data() { tipStaysOnTheLine_data(); }
     void boundsCoverTheSampledMotion()
     {
-        QFETCH(double, dx);
-        QFETCH(double, dy);
-        QFETCH(double, dz);
-        QFETCH(QString, profile);
         const RobotModel model = defaultRobotModel();
         CartesianLinePlanner planner(model);
-        CartesianLineInput in;
-        in.startDeg = exampleBowl();
-        in.goalMm = FkSolverDh(model).jntToSpoon(exampleBowl()).tipMm + Eigen::Vector3d(dx, dy, dz);
-        in.profile = *parseProfile(profile.toStdString());
-        in.limits = PathLimits{30.0, 100.0, 1000.0};
-        const Result<CartesianPiece> piece = planner.planLine(in);
+        const Result<CartesianPiece> piece = planner.planLine(rowLine(FkSolverDh(model)));
         QVERIFY2(piece.ok(), piece.error().message.c_str());
         const CartesianPieceBounds bounds = piece->bounds();
         const int rates = boundedRates(SegmentMotion(*piece));
