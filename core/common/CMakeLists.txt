@@ -1,5 +1,6 @@
 add_library(spoonbot_common STATIC
     error.cpp error.h
+    goldensection.h
     numberformat.cpp numberformat.h
     types.h
 )

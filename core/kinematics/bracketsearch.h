@@ -3,6 +3,8 @@
 // on smooth functions, never leaves the bracket), cubic-interpolation minimisation and
 // golden-section maximisation.
 
+#include "common/goldensection.h"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -95,27 +97,7 @@ double minimizeCubic(F &&f, double a, double fA, double dfA, double b, double fB
 template <typename F>
 double maximizeGolden(F &&f, double lo, double hi, double stopAt, int maxIterations, int &iterations)
 {
-    constexpr double kInvPhi = 0.6180339887498949;
-    double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
-    double f1 = f(x1), f2 = f(x2);
-    iterations += 2;
-    for (int it = 0; it < maxIterations && f1 < stopAt && f2 < stopAt; ++it) {
-        if (f1 < f2) {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + kInvPhi * (hi - lo);
-            f2 = f(x2);
-        } else {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - kInvPhi * (hi - lo);
-            f1 = f(x1);
-        }
-        ++iterations;
-    }
-    return f1 >= f2 ? x1 : x2;
+    return goldenSectionMaximum(f, lo, hi, maxIterations, stopAt, &iterations).t;
 }
 
 } // namespace spoonbot

@@ -3,15 +3,11 @@
 // refinement of every sampled local maximum that could be the global one. Exact for the
 // piecewise-smooth shapes of this library (polynomials up to order 15, blends, cycloids).
 
+#include "common/goldensection.h"
+
 #include <cmath>
 
 namespace spoonbot {
-
-struct Extremum
-{
-    double value = 0.0; //!< largest f found
-    double t = 0.0;     //!< where it occurs (argument unit of f)
-};
 
 namespace peaksearch {
 inline constexpr int kMaxIntervals = 2048;       //!< sample buffer on the stack
@@ -23,27 +19,7 @@ inline constexpr double kCandidateFraction = 0.9; //!< sampled local maxima belo
 template <typename F>
 Extremum refineMaximum(const F &f, double a, double b)
 {
-    constexpr double kInvPhi = 0.6180339887498949;
-    double x1 = b - kInvPhi * (b - a);
-    double x2 = a + kInvPhi * (b - a);
-    double f1 = f(x1);
-    double f2 = f(x2);
-    for (int i = 0; i < peaksearch::kGoldenIterations; ++i) {
-        if (f1 < f2) {
-            a = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = a + kInvPhi * (b - a);
-            f2 = f(x2);
-        } else {
-            b = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = b - kInvPhi * (b - a);
-            f1 = f(x1);
-        }
-    }
-    return f1 >= f2 ? Extremum{f1, x1} : Extremum{f2, x2};
+    return goldenSectionMaximum(f, a, b, peaksearch::kGoldenIterations);
 }
 
 //! max f on [t0, t1] sampled at intervals + 1 points (intervals is clamped to
