@@ -3,6 +3,7 @@
 // clock (like tests/core/link/simbench.h): deterministic, and faster than real time. Profiles
 // live in a temporary directory; QStandardPaths must be in test mode (initTestCase).
 
+#include "common/steppedrun.h"
 #include "link/simulatedrobot.h"
 #include "link/virtualtransport.h"
 #include "mainwindow.h"
@@ -17,7 +18,7 @@
 
 namespace spoonbot::test {
 
-class GuiBench
+class GuiBench : public SteppedRun<GuiBench>
 {
 public:
     explicit GuiBench(const QString &profileDirectory)
@@ -36,24 +37,6 @@ public:
         return QTest::qWaitForWindowExposed(window.get());
     }
 
-    //! Runs robot, link and widgets for `ms` emulated milliseconds.
-    void run(int ms)
-    {
-        for (int i = 0; i < ms; ++i)
-            stepMs();
-    }
-
-    //! Runs until `done` holds or `maxMs` passed; true if it held.
-    bool runUntil(const std::function<bool()> &done, int maxMs)
-    {
-        for (int i = 0; i < maxMs; ++i) {
-            if (done())
-                return true;
-            stepMs();
-        }
-        return done();
-    }
-
     bool connect()
     {
         context.connectTo(QStringLiteral("sim"));
@@ -65,6 +48,7 @@ public:
     std::unique_ptr<MainWindow> window;
 
 private:
+    friend class SteppedRun<GuiBench>;
     void stepMs()
     {
         robot->advanceMs(1);

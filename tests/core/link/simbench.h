@@ -3,6 +3,7 @@
 // deterministic and faster than real time. An optional wrapper puts a fault injector
 // between the two.
 
+#include "common/steppedrun.h"
 #include "link/robotlink.h"
 #include "link/simulatedrobot.h"
 #include "link/virtualtransport.h"
@@ -16,7 +17,7 @@
 
 namespace spoonbot::test {
 
-class SimBench
+class SimBench : public SteppedRun<SimBench>
 {
 public:
     using Wrapper = std::function<std::unique_ptr<link::Transport>(std::unique_ptr<link::Transport>)>;
@@ -31,24 +32,6 @@ public:
         link.setClock([this] { return static_cast<qint64>(robot->nowMs()); });
     }
 
-    //! Runs robot and link for `ms` emulated milliseconds.
-    void run(int ms)
-    {
-        for (int i = 0; i < ms; ++i)
-            stepMs();
-    }
-
-    //! Runs until `done` holds or `maxMs` passed; true if it held.
-    bool runUntil(const std::function<bool()> &done, int maxMs)
-    {
-        for (int i = 0; i < maxMs; ++i) {
-            if (done())
-                return true;
-            stepMs();
-        }
-        return done();
-    }
-
     bool connect()
     {
         link.connectTo(QStringLiteral("sim"), model);
@@ -61,6 +44,7 @@ public:
     std::shared_ptr<link::SimulatedRobot> robot = std::make_shared<link::SimulatedRobot>(model);
 
 private:
+    friend class SteppedRun<SimBench>;
     void stepMs()
     {
         robot->advanceMs(1);
