@@ -2,6 +2,7 @@
 // ghosts change the pixels, the mouse and keys move the camera, and every control has an
 // accessible name. Playback: tst_view3d_playback.cpp.
 
+#include "common/paperposes.h"
 #include "common/testmain.h"
 
 #include "robot/robotconfig.h"
@@ -20,25 +21,13 @@
 #include <QtTest/QtTest>
 
 using namespace spoonbot;
+using spoonbot::test::tableIIIGoal;
+using spoonbot::test::tableIIIStart;
 
 namespace {
 
 constexpr int kViewWidthPx = 640;
 constexpr int kViewHeightPx = 480;
-
-JointVector tableIIIStart()
-{
-    JointVector q;
-    q << -12.5, 120.0, 0.5, 0.5, -101.0;
-    return q;
-}
-
-JointVector tableIIIGoal()
-{
-    JointVector q;
-    q << 0.5, 76.0, -69.0, -6.0, 0.5;
-    return q;
-}
 
 QImage render(ArmViewport &viewport)
 {

@@ -1,6 +1,7 @@
 // The 3D view's widget-free parts: camera projection round trips, orbit/pan/zoom, and the
 // scene built from forward kinematics.
 
+#include "common/paperposes.h"
 #include "common/testmain.h"
 
 #include "kinematics/fksolverdh.h"
@@ -160,8 +161,7 @@ void TestView3dCamera::sceneArmFollowsForwardKinematics()
     const RobotModel model = defaultRobotModel();
     const ArmSceneBuilder builder(model);
     const FkSolverDh fk(model);
-    JointVector q;
-    q << -12.5, 120.0, 0.5, 0.5, -101.0; // Table III's start
+    const JointVector q = spoonbot::test::tableIIIStart();
     SceneInput input;
     input.poseDeg = q;
     const Scene scene = builder.build(input);

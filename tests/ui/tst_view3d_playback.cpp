@@ -2,6 +2,7 @@
 // sets the tip path and ghosts, play runs to the end and stops, a live pose pauses playback,
 // an invalid plan is refused.
 
+#include "common/paperposes.h"
 #include "common/testmain.h"
 
 #include "robot/robotconfig.h"
@@ -19,24 +20,8 @@
 #include <cmath>
 
 using namespace spoonbot;
-
-namespace {
-
-JointVector tableIIIStart()
-{
-    JointVector q;
-    q << -12.5, 120.0, 0.5, 0.5, -101.0;
-    return q;
-}
-
-JointVector tableIIIGoal()
-{
-    JointVector q;
-    q << 0.5, 76.0, -69.0, -6.0, 0.5;
-    return q;
-}
-
-} // namespace
+using spoonbot::test::tableIIIGoal;
+using spoonbot::test::tableIIIStart;
 
 class TestView3dPlayback : public QObject
 {
