@@ -3,10 +3,8 @@
 // emulated time (harness report) and printed for the record.
 
 #include "hiltestsupport.h"
+#include "pulsechanges.h"
 #include "common/testmain.h"
-
-#include <array>
-#include <cmath>
 
 using namespace spoonbot::test;
 
@@ -16,26 +14,13 @@ constexpr double kHostTimeoutUs = 300000; //!< [us] PROTOCOL.md host-silence tim
 //! The firmware's 1 ms clock and the frame's last bytes arriving after its first [us].
 constexpr double kClockSlackUs = 2000;
 
-//! One timer tick [us]. The emulator now and then times one pulse a tick off the width the
-//! firmware set (seen: one frame of 1404.5 us on a joint commanded 1404.0 us before and after
-//! STOP), so a change of one tick is not a new width; the test ramp moves every joint by at
-//! least 2 us per frame.
-constexpr double kTimerTickUs = 0.5;
-
-//! Start of the last frame whose pulse differs from the one before by more than a timer
-//! tick, on any joint [us]. The harness reports changes only.
+//! Start of the last frame with a new pulse width on any joint [us] (pulsechanges.h).
 double lastChangeUs(const QList<PwmEvent> &pwm)
 {
-    std::array<double, proto::kJointCount> previous;
-    previous.fill(-1.0);
-    double last = -1.0;
-    for (const PwmEvent &e : pwm) {
-        double &before = previous[static_cast<std::size_t>(e.joint)];
-        if (before < 0.0 || std::abs(e.pulseUs - before) > kTimerTickUs)
-            last = e.tUs;
-        before = e.pulseUs;
-    }
-    return last;
+    PulseChanges changes;
+    for (const PwmEvent &e : pwm)
+        changes.add(e.tUs, e.joint, e.pulseUs);
+    return changes.lastUs();
 }
 } // namespace
 

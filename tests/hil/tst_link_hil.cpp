@@ -2,13 +2,14 @@
 // Mega (spoonbot-sim): a plan executed, a cut cable held by the firmware within its host
 // timeout (from the harness's pulse log), and the emulator vanishing → one disconnect.
 
+#include "pulsechanges.h"
+#include "common/plannedmove.h"
 #include "common/testmain.h"
 #include "core/link/faultytransport.h"
 
 #include "link/robotlink.h"
 #include "link/serialtransport.h"
 #include "robot/robotconfig.h"
-#include "trajectory/planner.h"
 
 #include <QElapsedTimer>
 #include <QProcess>
@@ -19,6 +20,8 @@
 
 using namespace spoonbot;
 using namespace spoonbot::link;
+using spoonbot::test::plannedMove;
+using spoonbot::test::PulseChanges;
 
 namespace {
 
@@ -46,8 +49,8 @@ public:
         }
     }
     double lastRxUs() const { return m_lastRxUs; }      //!< [us] emulated
-    double lastPwmChangeUs() const { return m_lastPwmUs; } //!< [us] emulated
-    double pulseUs(int joint) const { return m_pulseUs[static_cast<std::size_t>(joint)]; }
+    double lastPwmChangeUs() const { return m_pulses.lastUs(); } //!< [us] emulated, pulsechanges.h
+    double pulseUs(int joint) const { return m_pulses.pulseUs(joint); }
 
 private:
     void read()
@@ -61,10 +64,8 @@ private:
                 m_pty = true;
             else if (f.value(0) == "rx" && f.size() >= 2)
                 m_lastRxUs = f[1].toDouble();
-            else if (f.value(0) == "pwm" && f.size() >= 4) {
-                m_lastPwmUs = f[1].toDouble();
-                m_pulseUs[static_cast<std::size_t>(f[2].toInt()) % 5] = f[3].toDouble();
-            }
+            else if (f.value(0) == "pwm" && f.size() >= 4)
+                m_pulses.add(f[1].toDouble(), f[2].toInt(), f[3].toDouble());
         }
     }
 
@@ -73,20 +74,8 @@ private:
     QByteArray m_line;
     bool m_pty = false;
     double m_lastRxUs = -1.0;
-    double m_lastPwmUs = -1.0;
-    std::array<double, 5> m_pulseUs{};
+    PulseChanges m_pulses;
 };
-
-ExecutablePlan move(const RobotModel &model, const JointVector &to, double durationS)
-{
-    TrajectoryInput input;
-    input.startDeg = model.homeDeg;
-    input.goalDeg = to;
-    input.profile = *parseProfile("quintic");
-    input.durationS = durationS;
-    input.limits = model.limits;
-    return toExecutablePlan(*planTrajectory(input));
-}
 
 JointVector target()
 {
@@ -111,7 +100,7 @@ private slots:
         QSignalSpy finished(&link, &RobotLink::finished);
         link.connectTo(emulator.path(), model);
         QVERIFY(QTest::qWaitFor([&] { return link.state() == LinkState::Ready; }, kWaitMs));
-        QVERIFY(link.execute(move(model, target(), 2.0)).ok());
+        QVERIFY(link.execute(plannedMove(model, model.homeDeg, target(), 2.0)).ok());
         QVERIFY(QTest::qWaitFor([&] { return finished.count() == 1; }, kWaitMs));
         const auto summary = finished.first().first().value<PlanSummary>();
         qInfo("emulator: %d setpoints, underruns %d, crc errors %d, naks %d, timeouts %d, max tracking %.3f deg",
@@ -145,7 +134,7 @@ private slots:
         });
         link.connectTo(emulator.path(), model);
         QVERIFY(QTest::qWaitFor([&] { return link.state() == LinkState::Ready; }, kWaitMs));
-        QVERIFY(link.execute(move(model, target(), 4.0)).ok());
+        QVERIFY(link.execute(plannedMove(model, model.homeDeg, target(), 4.0)).ok());
         QVERIFY(QTest::qWaitFor([&] { return link.state() == LinkState::Running; }, kWaitMs));
         hilWait(1000);
         cable->sever();
@@ -153,7 +142,9 @@ private slots:
         const double holdMs = (emulator.lastPwmChangeUs() - emulator.lastRxUs()) / 1000.0;
         qInfo("emulator: last host byte -> last pulse change %.1f ms emulated", holdMs);
         QVERIFY(emulator.lastRxUs() > 0.0);
-        QVERIFY(holdMs <= 300.0 + 20.0);
+        // Held from the first tick at or after 300 ms of silence; the tick before it is emitted
+        // one frame later; 2 ms for the firmware's 1 ms clock and the last frame's bytes.
+        QVERIFY2(holdMs <= 300.0 + 20.0 + 2.0, qPrintable(QString::number(holdMs)));
     }
 
     void theEmulatorVanishingIsOneDisconnectWithoutSpinning()

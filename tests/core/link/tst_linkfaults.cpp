@@ -5,10 +5,10 @@
 #include "faultytransport.h"
 #include "simbench.h"
 
+#include "common/plannedmove.h"
 #include "common/testmain.h"
 #include "link/fixedpoint.h"
 #include "protocol/frameencoder.h"
-#include "trajectory/planner.h"
 
 #include <QSignalSpy>
 #include <QTimer>
@@ -19,20 +19,10 @@ using namespace spoonbot;
 using namespace spoonbot::link;
 using spoonbot::test::FaultRates;
 using spoonbot::test::FaultyTransport;
+using spoonbot::test::plannedMove;
 using spoonbot::test::SimBench;
 
 namespace {
-
-ExecutablePlan move(const RobotModel &model, const JointVector &from, const JointVector &to, double durationS)
-{
-    TrajectoryInput input;
-    input.startDeg = from;
-    input.goalDeg = to;
-    input.profile = *parseProfile("quintic");
-    input.durationS = durationS;
-    input.limits = model.limits;
-    return toExecutablePlan(*planTrajectory(input));
-}
 
 JointVector target()
 {
@@ -138,7 +128,7 @@ private slots:
         const FaultRates rates{drop, corrupt, duplicate, delay, 150}; // past the 100 ms reply timeout
         f.faults->setRates(rates, rates);
 
-        const ExecutablePlan plan = move(bench.model, bench.model.homeDeg, target(), 4.0);
+        const ExecutablePlan plan = plannedMove(bench.model, bench.model.homeDeg, target(), 4.0);
         const std::vector<JointVector> samples = samplePositions(plan, 0.02);
         // Every pose the firmware commands must be a plan setpoint, never going back.
         std::size_t reached = 0;
@@ -181,7 +171,7 @@ private slots:
         bench.run(100);
         QVERIFY(bench.connect());
         QSignalSpy again(&bench.link, &RobotLink::finished);
-        QVERIFY(bench.link.execute(move(bench.model, bench.robot->commandedDeg(), bench.model.homeDeg, 2.0)).ok());
+        QVERIFY(bench.link.execute(plannedMove(bench.model, bench.robot->commandedDeg(), bench.model.homeDeg, 2.0)).ok());
         QVERIFY(bench.runUntil([&] { return again.count() == 1; }, 4000));
         QCOMPARE(again.first().first().value<PlanSummary>().planUnderruns, 0);
     }
@@ -219,7 +209,7 @@ private slots:
         QVERIFY(bench.connect());
         QSignalSpy disconnected(&bench.link, &RobotLink::disconnected);
         QSignalSpy errors(&bench.link, &RobotLink::errorOccurred);
-        QVERIFY(bench.link.execute(move(bench.model, bench.model.homeDeg, target(), 4.0)).ok());
+        QVERIFY(bench.link.execute(plannedMove(bench.model, bench.model.homeDeg, target(), 4.0)).ok());
         bench.run(1500);
         f.faults->sever();
         const std::uint32_t cutMs = bench.robot->nowMs();

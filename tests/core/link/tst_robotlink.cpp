@@ -2,32 +2,22 @@
 // emulated clock: handshake, execution, telemetry = plan, stop/pause/clear, rejection.
 
 #include "simbench.h"
+
+#include "common/plannedmove.h"
 #include "common/testmain.h"
 
 #include "link/fixedpoint.h"
 #include "link/linkconstants.h"
 #include "link/portdiscovery.h"
-#include "trajectory/planner.h"
 
 #include <QSignalSpy>
 
 using namespace spoonbot;
 using namespace spoonbot::link;
+using spoonbot::test::plannedMove;
 using spoonbot::test::SimBench;
 
 namespace {
-
-ExecutablePlan plannedMove(const RobotModel &model, const JointVector &from, const JointVector &to,
-                           const char *profile, double durationS)
-{
-    TrajectoryInput input;
-    input.startDeg = from;
-    input.goalDeg = to;
-    input.profile = *parseProfile(profile);
-    input.durationS = durationS;
-    input.limits = model.limits;
-    return toExecutablePlan(*planTrajectory(input), "move");
-}
 
 JointVector awayFromHome()
 {
@@ -78,7 +68,7 @@ private slots:
         SimBench bench;
         QVERIFY(bench.connect());
         const ExecutablePlan plan =
-            plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), profile.toLatin1().constData(), durationS);
+            plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), durationS, profile.toLatin1().constData());
 
         double lastProgressS = -1.0;
         int checkedStatuses = 0;
@@ -127,7 +117,7 @@ private slots:
         QVERIFY(bench.connect());
         QSignalSpy stopped(&bench.link, &RobotLink::stopped);
         QSignalSpy finished(&bench.link, &RobotLink::finished);
-        const ExecutablePlan plan = plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), "quintic", 3.0);
+        const ExecutablePlan plan = plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), 3.0);
         QVERIFY(bench.link.execute(plan).ok());
         QVERIFY(bench.runUntil([&] { return bench.link.state() == LinkState::Running; }, 2000));
         bench.run(1000);
@@ -152,7 +142,7 @@ private slots:
         QVERIFY(bench.runUntil([&] { return bench.link.state() == LinkState::Ready; }, 500));
         QCOMPARE(bench.robot->commandedDeg(), held);
         // Going on from where it holds works.
-        QVERIFY(bench.link.execute(plannedMove(bench.model, held, awayFromHome(), "quintic", 1.0)).ok());
+        QVERIFY(bench.link.execute(plannedMove(bench.model, held, awayFromHome(), 1.0)).ok());
         QVERIFY(bench.runUntil([&] { return finished.count() == 1; }, 3000));
     }
 
@@ -161,7 +151,7 @@ private slots:
         SimBench bench;
         QVERIFY(bench.connect());
         QSignalSpy finished(&bench.link, &RobotLink::finished);
-        QVERIFY(bench.link.execute(plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), "cubic", 2.0)).ok());
+        QVERIFY(bench.link.execute(plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), 2.0, "cubic")).ok());
         QVERIFY(bench.runUntil([&] { return bench.link.state() == LinkState::Running; }, 2000));
         bench.run(700);
         bench.link.pause();
@@ -221,10 +211,10 @@ private slots:
         SimBench bench;
         QVERIFY(bench.connect());
         QSignalSpy finished(&bench.link, &RobotLink::finished);
-        QVERIFY(bench.link.execute(plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), "quintic", 1.0)).ok());
+        QVERIFY(bench.link.execute(plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), 1.0)).ok());
         QVERIFY(bench.runUntil([&] { return finished.count() == 1; }, 3000));
         bench.run(200); // a STATUS reports the powered servos
-        const Status status = bench.link.execute(plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), "quintic", 1.0));
+        const Status status = bench.link.execute(plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), 1.0));
         QVERIFY(!status.ok());
         QVERIFY(status.error().code == ErrorCode::Infeasible);
         QCOMPARE(status.error().joint, 0);
@@ -235,7 +225,7 @@ private slots:
         SimBench bench;
         QVERIFY(bench.connect());
         QSignalSpy disconnected(&bench.link, &RobotLink::disconnected);
-        QVERIFY(bench.link.execute(plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), "quintic", 3.0)).ok());
+        QVERIFY(bench.link.execute(plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), 3.0)).ok());
         bench.run(1500);
         bench.link.disconnectFrom();
         QCOMPARE(disconnected.count(), 1);
@@ -249,7 +239,7 @@ private slots:
         QVERIFY(bench.connect()); // the board resets on open, as a Mega does
         QCOMPARE(bench.robot->firmwareState(), proto::State::Idle);
         QSignalSpy finished(&bench.link, &RobotLink::finished);
-        QVERIFY(bench.link.execute(plannedMove(bench.model, bench.robot->actualDeg(), awayFromHome(), "quintic", 2.0)).ok());
+        QVERIFY(bench.link.execute(plannedMove(bench.model, bench.robot->actualDeg(), awayFromHome(), 2.0)).ok());
         QVERIFY(bench.runUntil([&] { return finished.count() == 1; }, 4000));
     }
 
