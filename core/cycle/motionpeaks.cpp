@@ -190,4 +190,19 @@ MotionPeaks scanMotionPeaks(const SegmentMotion &motion, const PeakThresholds &r
     return peaks;
 }
 
+MotionPeaks stretchedPeaks(const MotionPeaks &peaks, double k)
+{
+    MotionPeaks out = peaks;
+    const auto scale = [k](std::array<Peak, kJointCount> &quantity, double divisor) {
+        for (Peak &p : quantity)
+            p = Peak{p.value / divisor, p.tS * k};
+    };
+    scale(out.highest, 1.0);
+    scale(out.lowest, 1.0);
+    scale(out.velocity, k);
+    scale(out.acceleration, k * k);
+    scale(out.jerk, k * k * k);
+    return out;
+}
+
 } // namespace spoonbot

@@ -35,4 +35,8 @@ MotionPeaks scanMotionPeaks(const SegmentMotion &motion);
 //! only needs to know whether a limit is crossed. A quintic piece is always exact.
 MotionPeaks scanMotionPeaks(const SegmentMotion &motion, const PeakThresholds &refineAbove);
 
+//! The peaks of the same motion run k > 0 times slower (QuinticPiece::stretched): positions
+//! unchanged, v / k, a / k^2, j / k^3, every time times k.
+MotionPeaks stretchedPeaks(const MotionPeaks &peaks, double k);
+
 } // namespace spoonbot

@@ -1,7 +1,5 @@
 #include "cycle/planlimits.h"
 
-#include "cycle/motionpeaks.h"
-
 namespace spoonbot {
 
 namespace {
@@ -52,6 +50,30 @@ bool boundsKeepLimits(const SegmentMotion &motion, const std::array<JointLimits,
     return true;
 }
 
+void appendViolations(const PlanSegment &segment, const MotionPeaks &peaks,
+                      const std::array<JointLimits, kJointCount> &limits, std::vector<LimitViolation> &out)
+{
+    const int rates = boundedRates(segment.motion);
+    for (int joint = 0; joint < kJointCount; ++joint) {
+        const auto u = static_cast<std::size_t>(joint);
+        const JointLimits &l = limits[u];
+        const double t0 = segment.startS;
+        if (above(peaks.highest[u].value, l.maxDeg))
+            out.push_back({joint, LimitQuantity::Position, peaks.highest[u].value, l.maxDeg, t0 + peaks.highest[u].tS, false});
+        if (above(-peaks.lowest[u].value, -l.minDeg))
+            out.push_back({joint, LimitQuantity::Position, peaks.lowest[u].value, l.minDeg, t0 + peaks.lowest[u].tS, false});
+        const std::array<std::pair<const Peak *, double>, 3> checks{
+            {{&peaks.velocity[u], l.maxVelocityDegS},
+             {&peaks.acceleration[u], l.maxAccelDegS2},
+             {&peaks.jerk[u], l.maxJerkDegS3}}};
+        for (int m = 1; m <= rates; ++m) {
+            const auto &[peak, limit] = checks[static_cast<std::size_t>(m - 1)];
+            if (above(peak->value, limit))
+                out.push_back({joint, static_cast<LimitQuantity>(m), peak->value, limit, t0 + peak->tS, false});
+        }
+    }
+}
+
 } // namespace
 
 int boundedRates(const SegmentMotion &motion)
@@ -69,29 +91,20 @@ std::vector<LimitViolation> findLimitViolations(const JointPlan &plan,
     std::vector<LimitViolation> out;
     const PeakThresholds thresholds = refineNearLimits(limits);
     for (const PlanSegment &segment : plan.segments()) {
-        const int rates = boundedRates(segment.motion);
-        if (boundsKeepLimits(segment.motion, limits, rates))
+        if (boundsKeepLimits(segment.motion, limits, boundedRates(segment.motion)))
             continue;
-        const MotionPeaks peaks = scanMotionPeaks(segment.motion, thresholds);
-        for (int joint = 0; joint < kJointCount; ++joint) {
-            const auto u = static_cast<std::size_t>(joint);
-            const JointLimits &l = limits[u];
-            const double t0 = segment.startS;
-            if (above(peaks.highest[u].value, l.maxDeg))
-                out.push_back({joint, LimitQuantity::Position, peaks.highest[u].value, l.maxDeg, t0 + peaks.highest[u].tS, false});
-            if (above(-peaks.lowest[u].value, -l.minDeg))
-                out.push_back({joint, LimitQuantity::Position, peaks.lowest[u].value, l.minDeg, t0 + peaks.lowest[u].tS, false});
-            const std::array<std::pair<const Peak *, double>, 3> checks{
-                {{&peaks.velocity[u], l.maxVelocityDegS},
-                 {&peaks.acceleration[u], l.maxAccelDegS2},
-                 {&peaks.jerk[u], l.maxJerkDegS3}}};
-            for (int m = 1; m <= rates; ++m) {
-                const auto &[peak, limit] = checks[static_cast<std::size_t>(m - 1)];
-                if (above(peak->value, limit))
-                    out.push_back({joint, static_cast<LimitQuantity>(m), peak->value, limit, t0 + peak->tS, false});
-            }
-        }
+        appendViolations(segment, scanMotionPeaks(segment.motion, thresholds), limits, out);
     }
+    return out;
+}
+
+std::vector<LimitViolation> findLimitViolations(const JointPlan &plan,
+                                                const std::array<JointLimits, kJointCount> &limits,
+                                                const std::vector<MotionPeaks> &peaks)
+{
+    std::vector<LimitViolation> out;
+    for (std::size_t s = 0; s < plan.segments().size() && s < peaks.size(); ++s)
+        appendViolations(plan.segments()[s], peaks[s], limits, out);
     return out;
 }
 

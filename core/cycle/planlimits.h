@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "cycle/jointplan.h"
+#include "cycle/motionpeaks.h"
 #include "robot/robotmodel.h"
 #include "trajectory/metrics.h"
 
@@ -16,6 +17,11 @@ namespace spoonbot {
 //! Every limit broken, segment by segment; tS is plan time [s].
 std::vector<LimitViolation> findLimitViolations(const JointPlan &plan,
                                                 const std::array<JointLimits, kJointCount> &limits);
+//! The same from peaks already known, one per segment in order (exact ones: a planner that
+//! needed them anyway need not scan again).
+std::vector<LimitViolation> findLimitViolations(const JointPlan &plan,
+                                                const std::array<JointLimits, kJointCount> &limits,
+                                                const std::vector<MotionPeaks> &peaks);
 
 //! JointLimit naming the phase, the joint, the quantity, the value, the time and the limit,
 //! followed by `hint` (what to change) if it is not empty.

@@ -100,17 +100,9 @@ double loadOf(const MotionPeaks &p, const std::array<JointLimits, kJointCount> &
     return k;
 }
 
-//! The factor k >= 0 by which stretching time makes the worst rate just touch its limit
-//! (the quintic peaks are exact, motionpeaks.h).
-double loadFactor(const std::vector<QuinticPiece> &pieces, const std::array<JointLimits, kJointCount> &limits)
-{
-    double k = 0.0;
-    for (const QuinticPiece &piece : pieces)
-        k = std::max(k, loadOf(scanMotionPeaks(SegmentMotion(piece)), limits));
-    return k;
-}
-
-Result<JointPlan> planSmooth(const ViaInput &in)
+//! Plans the spline; with times from the limits also fills `peaks` (exact, one per segment,
+//! motionpeaks.h), which the timing needs anyway and the limit check can reuse.
+Result<JointPlan> planSmooth(const ViaInput &in, std::vector<MotionPeaks> &peaks)
 {
     const bool fromLimits = in.durationsS.empty();
     Result<std::vector<QuinticPiece>> pieces =
@@ -118,8 +110,18 @@ Result<JointPlan> planSmooth(const ViaInput &in)
     if (!pieces)
         return pieces.error();
     // Scaling every duration by k gives the same spline in normalised time (its knot rates
-    // scale with the durations), so the pieces are stretched instead of solved again.
-    const double k = fromLimits ? loadFactor(*pieces, in.limits) * (1.0 + kTimingMargin) : 0.0;
+    // scale with the durations), so the pieces are stretched instead of solved again: k is
+    // the stretch that makes the worst rate just touch its limit.
+    double k = 0.0;
+    if (fromLimits) {
+        for (const QuinticPiece &piece : *pieces) {
+            peaks.push_back(scanMotionPeaks(SegmentMotion(piece)));
+            k = std::max(k, loadOf(peaks.back(), in.limits));
+        }
+        k *= 1.0 + kTimingMargin;
+        for (MotionPeaks &p : peaks)
+            p = k > 0.0 ? stretchedPeaks(p, k) : p;
+    }
     JointPlan plan;
     for (std::size_t s = 0; s < pieces->size(); ++s)
         plan.append(phaseName(in, s), k > 0.0 ? (*pieces)[s].stretched(k) : (*pieces)[s], in.carrying);
@@ -170,10 +172,12 @@ Result<JointPlan> planVia(const ViaInput &input)
 {
     if (Status valid = validate(input); !valid)
         return valid.error();
-    Result<JointPlan> plan = input.mode == ViaMode::Smooth ? planSmooth(input) : planStop(input);
+    std::vector<MotionPeaks> peaks;
+    Result<JointPlan> plan = input.mode == ViaMode::Smooth ? planSmooth(input, peaks) : planStop(input);
     if (!plan)
         return plan;
-    const std::vector<LimitViolation> violations = findLimitViolations(*plan, input.limits);
+    const std::vector<LimitViolation> violations =
+        peaks.empty() ? findLimitViolations(*plan, input.limits) : findLimitViolations(*plan, input.limits, peaks);
     if (violations.empty())
         return plan;
     const LimitViolation &first = violations.front();

@@ -192,6 +192,33 @@ private slots:
         }
     }
 
+    void stretchedPeaksAreThePeaksOfTheStretchedPiece()
+    {
+        // planVia checks a smooth plan from the timing's peaks scaled, not scanned again.
+        ViaInput in = paperWaypoints(ViaMode::Smooth);
+        in.durationsS = {1.3, 2.1};
+        const Result<JointPlan> plan = planVia(in);
+        QVERIFY2(plan.ok(), plan.error().message.c_str());
+        for (const PlanSegment &segment : plan->segments()) {
+            const QuinticPiece &piece = std::get<QuinticPiece>(segment.motion);
+            for (double k : {0.5, 1.7, 3.0}) {
+                const MotionPeaks scaled = stretchedPeaks(scanMotionPeaks(SegmentMotion(piece)), k);
+                const MotionPeaks scanned = scanMotionPeaks(SegmentMotion(piece.stretched(k)));
+                for (std::size_t j = 0; j < kJointCount; ++j) {
+                    const std::array<std::pair<Peak, Peak>, 5> pairs{{{scaled.highest[j], scanned.highest[j]},
+                                                                      {scaled.lowest[j], scanned.lowest[j]},
+                                                                      {scaled.velocity[j], scanned.velocity[j]},
+                                                                      {scaled.acceleration[j], scanned.acceleration[j]},
+                                                                      {scaled.jerk[j], scanned.jerk[j]}}};
+                    for (const auto &[a, b] : pairs) {
+                        QVERIFY(std::abs(a.value - b.value) <= 1e-9 * (1.0 + std::abs(b.value)));
+                        QVERIFY(std::abs(a.tS - b.tS) <= 1e-9 * (1.0 + b.tS));
+                    }
+                }
+            }
+        }
+    }
+
     void phasesNameTheSegments()
     {
         ViaInput in = paperWaypoints(ViaMode::Smooth);
