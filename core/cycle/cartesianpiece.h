@@ -1,6 +1,6 @@
 #pragma once
 // A joint motion that follows a Cartesian path: joint configurations solved by IK at nodes
-// equally spaced in the path parameter s [mm], joined per joint by a natural cubic spline
+// equally spaced in the path parameter s [mm], joined per joint by a not-a-knot cubic spline
 // q(s) (C2, so joint velocity and acceleration stay continuous), and timed by s(t), a
 // single-segment profile of the trajectory module. By the chain rule
 //   v = q' s_dot,  a = q'' s_dot^2 + q' s_ddot,  j = q''' s_dot^3 + 3 q'' s_dot s_ddot + q' s_dddot.
