@@ -55,13 +55,18 @@ endif()
 find_package(Qt6 6.4 QUIET COMPONENTS LinguistTools)
 if(SPOONBOT_BUILD_GUI AND TARGET Qt6::lupdate)
     set(SPOONBOT_TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/spoonbot_de.ts)
-    get_target_property(spoonbot_ui_dir spoonbot_ui SOURCE_DIR)
-    get_target_property(spoonbot_ui_sources spoonbot_ui SOURCES)
+    # The widgets, and the session layer whose phase names, Feed-blocked reasons and profile
+    # errors the caregiver reads.
     set(spoonbot_tr_sources ${PROJECT_SOURCE_DIR}/app/gui/main.cpp)
-    foreach(source IN LISTS spoonbot_ui_sources)
-        cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY ${spoonbot_ui_dir})
-        list(APPEND spoonbot_tr_sources ${source})
+    foreach(target IN ITEMS spoonbot_ui spoonbot_session)
+        get_target_property(target_dir ${target} SOURCE_DIR)
+        get_target_property(target_sources ${target} SOURCES)
+        foreach(source IN LISTS target_sources)
+            cmake_path(ABSOLUTE_PATH source BASE_DIRECTORY ${target_dir})
+            list(APPEND spoonbot_tr_sources ${source})
+        endforeach()
     endforeach()
+    get_target_property(spoonbot_ui_dir spoonbot_ui SOURCE_DIR)
     # Only our own headers: lupdate needs Q_OBJECT and tr(), not Qt's or Eigen's.
     qt_add_lupdate(spoonbot_ui TS_FILES ${SPOONBOT_TS_FILES} SOURCES ${spoonbot_tr_sources}
                    INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}/core ${spoonbot_ui_dir}

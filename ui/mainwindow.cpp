@@ -126,7 +126,7 @@ void MainWindow::showState()
     StatusSeverity severity = StatusSeverity::Normal;
     switch (state) {
     case SessionState::Moving:
-        text = tr("Moving — %1").arg(session::displayName(s.phase()).toLower());
+        text = tr("Moving — %1").arg(session::displayName(s.phase()));
         severity = StatusSeverity::Busy;
         break;
     case SessionState::Paused:

@@ -2,104 +2,41 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
-    <name>ModelTable</name>
+    <name>CaregiverPhase</name>
     <message>
-        <location filename="../../ui/settings/modeltable.cpp" line="+58"/>
-        <source>a [mm]</source>
-        <translation type="unfinished"></translation>
+        <location filename="../../core/session/caregiverphase.cpp" line="+27"/>
+        <source>Ready</source>
+        <translation>Bereit</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>α [°]</source>
-        <translation type="unfinished"></translation>
+        <source>To bowl</source>
+        <translation>Zur Schale</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>d [mm]</source>
-        <translation type="unfinished"></translation>
+        <source>Scooping</source>
+        <translation>Schöpfen</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>θ offset [°]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+8"/>
-        <source>Min [°]</source>
-        <translation type="unfinished"></translation>
+        <source>To mouth</source>
+        <translation>Zum Mund</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Max [°]</source>
-        <translation type="unfinished"></translation>
+        <source>Waiting</source>
+        <translation>Warten</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>Velocity [°/s]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Acceleration [°/s²]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Jerk [°/s³]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>Zero pulse [µs]</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <source>µs per °</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>ProfilePicker</name>
-    <message>
-        <location filename="../../ui/engineering/profilepicker.cpp" line="+19"/>
-        <source>parabolic (paper)</source>
-        <translation type="unfinished"></translation>
+        <source>Returning</source>
+        <translation>Zurück</translation>
     </message>
     <message>
         <location line="+1"/>
-        <source>cubic</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>quintic</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>septic</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>nonic</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>LSPB</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>cycloidal</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>S-curve</source>
-        <translation type="unfinished"></translation>
+        <source>Done</source>
+        <translation>Fertig</translation>
     </message>
 </context>
 <context>
@@ -107,22 +44,22 @@
     <message>
         <location filename="../../ui/engineering/curvecharts.cpp" line="+27"/>
         <source>position q [°]</source>
-        <translation type="unfinished"></translation>
+        <translation>Position q [°]</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>velocity v [°/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Geschwindigkeit v [°/s]</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>acceleration a [°/s²]</source>
-        <translation type="unfinished"></translation>
+        <translation>Beschleunigung a [°/s²]</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>jerk j [°/s³]</source>
-        <translation type="unfinished"></translation>
+        <translation>Ruck j [°/s³]</translation>
     </message>
 </context>
 <context>
@@ -130,27 +67,27 @@
     <message>
         <location filename="../../ui/view3d/scenerenderer.cpp" line="+184"/>
         <source>x</source>
-        <translation type="unfinished"></translation>
+        <translation>x</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>y</source>
-        <translation type="unfinished"></translation>
+        <translation>y</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>z</source>
-        <translation type="unfinished"></translation>
+        <translation>z</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Schale %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Mund</translation>
     </message>
 </context>
 <context>
@@ -158,22 +95,22 @@
     <message>
         <location filename="../../ui/view3d/armview3d.cpp" line="+26"/>
         <source>Reset view</source>
-        <translation type="unfinished"></translation>
+        <translation>Ansicht zurücksetzen</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>3D arm view and playback</source>
-        <translation type="unfinished"></translation>
+        <translation>3D-Ansicht des Arms und Wiedergabe</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Reset the 3D view</source>
-        <translation type="unfinished"></translation>
+        <translation>3D-Ansicht zurücksetzen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Back to the default camera (also: double-click the view, or Home)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zurück zur Standardkamera (auch: Doppelklick in die Ansicht oder Pos1)</translation>
     </message>
 </context>
 <context>
@@ -181,17 +118,17 @@
     <message>
         <location filename="../../ui/view3d/armviewport.cpp" line="+28"/>
         <source>3D view of the arm</source>
-        <translation type="unfinished"></translation>
+        <translation>3D-Ansicht des Arms</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Drag to turn, right-drag to move, wheel to zoom, double-click or Home to reset. Arrow keys turn, + and - zoom.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziehen zum Drehen, mit rechter Maustaste ziehen zum Verschieben, Mausrad zum Zoomen, Doppelklick oder Pos1 zum Zurücksetzen. Pfeiltasten drehen, + und - zoomen.</translation>
     </message>
     <message>
         <location line="+67"/>
         <source>Grid %1 mm. Drag: turn; right-drag: move; wheel: zoom; double-click: reset.</source>
-        <translation type="unfinished"></translation>
+        <translation>Raster %1 mm. Ziehen: drehen; rechts ziehen: schieben; Rad: zoomen; Doppelklick: zurücksetzen.</translation>
     </message>
 </context>
 <context>
@@ -199,42 +136,42 @@
     <message>
         <location filename="../../ui/engineering/boundaryeditor.cpp" line="+22"/>
         <source>v(0) [°/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>v(0) [°/s]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>v(T) [°/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>v(T) [°/s]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>a(0) [°/s²]</source>
-        <translation type="unfinished"></translation>
+        <translation>a(0) [°/s²]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>a(T) [°/s²]</source>
-        <translation type="unfinished"></translation>
+        <translation>a(T) [°/s²]</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>J%1</source>
-        <translation type="unfinished"></translation>
+        <translation>J%1</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Boundary velocities and accelerations</source>
-        <translation type="unfinished"></translation>
+        <translation>Randgeschwindigkeiten und -beschleunigungen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Rates at the start and end of a single move; all zero is rest to rest.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geschwindigkeiten und Beschleunigungen am Anfang und Ende einer Einzelbewegung; alle null bedeutet aus dem Stillstand in den Stillstand.</translation>
     </message>
     <message>
         <location line="+36"/>
         <source>&quot;%1&quot; is not a number; 0 is used</source>
-        <translation type="unfinished"></translation>
+        <translation>„%1“ ist keine Zahl; 0 wird verwendet</translation>
     </message>
 </context>
 <context>
@@ -242,183 +179,184 @@
     <message>
         <location filename="../../ui/caregiver/caregiverscreen.cpp" line="+44"/>
         <location line="+2"/>
-        <location line="+196"/>
+        <location line="+197"/>
         <location line="+1"/>
         <source>Bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Schale %1</translation>
     </message>
     <message>
-        <location line="-186"/>
+        <location line="-187"/>
         <location line="+1"/>
         <source>Feed</source>
-        <translation type="unfinished"></translation>
+        <translation>Essen geben</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Space or Enter</source>
-        <translation type="unfinished"></translation>
+        <translation>Leertaste oder Eingabetaste</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Done</source>
-        <translation type="unfinished"></translation>
+        <translation>Fertig</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Done: take the spoon back</source>
-        <translation type="unfinished"></translation>
+        <translation>Fertig: Löffel zurücknehmen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The person has eaten: the spoon goes back (Space or Enter)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Person hat gegessen: Der Löffel fährt zurück (Leertaste oder Eingabetaste)</translation>
     </message>
     <message>
         <location line="+12"/>
         <source>Why Feed is not available</source>
-        <translation type="unfinished"></translation>
+        <translation>Warum „Essen geben“ nicht verfügbar ist</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>Step %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1: %2</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Progress of the feeding</source>
-        <translation type="unfinished"></translation>
+        <translation>Fortschritt beim Essengeben</translation>
     </message>
     <message>
         <location line="+5"/>
-        <location line="+145"/>
+        <location line="+146"/>
         <source>Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Pause</translation>
     </message>
     <message>
-        <location line="-144"/>
+        <location line="-145"/>
         <source>Pause or continue</source>
-        <translation type="unfinished"></translation>
+        <translation>Anhalten oder fortsetzen</translation>
     </message>
     <message>
         <location line="+29"/>
         <source>Options</source>
-        <translation type="unfinished"></translation>
+        <translation>Optionen</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Geschwindigkeit</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Gentle (slow and calm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sanft (langsam und ruhig)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Normal</source>
-        <translation type="unfinished"></translation>
+        <translation>Normal</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Fast</source>
-        <translation type="unfinished"></translation>
+        <translation>Schnell</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>At the mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Am Mund</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Wait until I press Done</source>
-        <translation type="unfinished"></translation>
+        <translation>Warten, bis ich „Fertig“ drücke</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Wait %1 seconds, then return</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Sekunden warten, dann zurück</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Controls</source>
-        <translation type="unfinished"></translation>
+        <translation>Bedienung</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Touch and keyboard (Space = Feed, arrows = bowl)</source>
-        <translation type="unfinished"></translation>
+        <translation>Touch und Tastatur (Leertaste = Essen geben, Pfeiltasten = Schale)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>One switch: bowls light up in turn, press to feed</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Taster: Schalen leuchten nacheinander auf, drücken gibt Essen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Two switches: Space = next bowl, Enter = feed</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwei Taster: Leertaste = nächste Schale, Eingabetaste = Essen geben</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Speed:</source>
-        <translation type="unfinished"></translation>
+        <translation>Geschwindigkeit:</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>At the mouth:</source>
-        <translation type="unfinished"></translation>
+        <translation>Am Mund:</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Controls:</source>
-        <translation type="unfinished"></translation>
+        <translation>Bedienung:</translation>
     </message>
     <message>
         <location line="+78"/>
         <source>Feed could not start: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>„Essen geben“ konnte nicht starten: %1</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>The spoon is at the mouth. Press Done when the person has eaten.</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Löffel ist am Mund. Drücken Sie „Fertig“, wenn die Person gegessen hat.</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Ready. Press Feed for bowl %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Bereit. Drücken Sie „Essen geben“ für Schale %1.</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Bowl %1 is not taught yet</source>
-        <translation type="unfinished"></translation>
+        <translation>Schale %1 ist noch nicht eingelernt</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Bowl %1
 (not taught)</source>
-        <translation type="unfinished"></translation>
+        <translation>Schale %1
+(nicht eingelernt)</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Continue</source>
-        <translation type="unfinished"></translation>
+        <translation>Weiter</translation>
     </message>
     <message>
         <location line="+21"/>
         <source>now</source>
-        <translation type="unfinished"></translation>
+        <translation>jetzt</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>done</source>
-        <translation type="unfinished"></translation>
+        <translation>erledigt</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>to come</source>
-        <translation type="unfinished"></translation>
+        <translation>folgt noch</translation>
     </message>
 </context>
 <context>
@@ -426,92 +364,92 @@
     <message>
         <location filename="../../ui/engineering/compareinputspanel.cpp" line="+21"/>
         <source>Paper Table VII move (J5 −101° → 0.5°, 6 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewegung aus Paper-Tabelle VII (J5 −101° → 0.5°, 6 s)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Load the paper&apos;s Table VII move</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewegung aus Tabelle VII des Papers laden</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Start</source>
-        <translation type="unfinished"></translation>
+        <translation>Start</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Goal</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Boundary rates (single move)</source>
-        <translation type="unfinished"></translation>
+        <translation>Randbedingungen (Einzelbewegung)</translation>
     </message>
     <message>
         <location line="+17"/>
         <source>Duration</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer</translation>
     </message>
     <message>
         <location line="+6"/>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Duration [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer [s]</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>From limits (shortest)</source>
-        <translation type="unfinished"></translation>
+        <translation>Aus Grenzwerten (kürzeste)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Duration from the joint limits</source>
-        <translation type="unfinished"></translation>
+        <translation>Dauer aus den Gelenkgrenzwerten</translation>
     </message>
     <message>
         <location line="+13"/>
         <source>Via saved poses (cycle: stop at each / smooth)</source>
-        <translation type="unfinished"></translation>
+        <translation>Über gespeicherte Posen (Zyklus: Halt an jeder / glatt)</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Via poses</source>
-        <translation type="unfinished"></translation>
+        <translation>Zwischenposen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Checked poses are passed in list order between start and goal.</source>
-        <translation type="unfinished"></translation>
+        <translation>Angehakte Posen werden in Listenreihenfolge zwischen Start und Ziel durchfahren.</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Also the smooth (min-jerk) path</source>
-        <translation type="unfinished"></translation>
+        <translation>Auch die glatte Bahn (minimaler Ruck)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Compare the smooth path through the via poses</source>
-        <translation type="unfinished"></translation>
+        <translation>Glatte Bahn durch die Zwischenposen vergleichen</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Show joints</source>
-        <translation type="unfinished"></translation>
+        <translation>Gelenke anzeigen</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>J%1</source>
-        <translation type="unfinished"></translation>
+        <translation>J%1</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Show joint %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Gelenk %1 anzeigen</translation>
     </message>
 </context>
 <context>
@@ -519,32 +457,32 @@
     <message>
         <location filename="../../ui/engineering/curvecharts.cpp" line="+33"/>
         <source>time t [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit t [s]</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>%1 chart</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramm %1</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Point at a curve to read its value.</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeigen Sie auf eine Kurve, um ihren Wert abzulesen.</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Curve read-out</source>
-        <translation type="unfinished"></translation>
+        <translation>Abgelesener Kurvenwert</translation>
     </message>
     <message>
         <location line="+33"/>
         <source>%1 J%2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 J%2</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>%1: t = %2 s, %3 = %4 %5</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: t = %2 s, %3 = %4 %5</translation>
     </message>
 </context>
 <context>
@@ -552,117 +490,117 @@
     <message>
         <location filename="../../ui/engineering/engineeringscreen.cpp" line="+38"/>
         <source>Comparison inputs</source>
-        <translation type="unfinished"></translation>
+        <translation>Eingaben für den Vergleich</translation>
     </message>
     <message>
         <location line="+15"/>
         <source>Compare profiles</source>
-        <translation type="unfinished"></translation>
+        <translation>Profile vergleichen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Measured vs planned</source>
-        <translation type="unfinished"></translation>
+        <translation>Gemessen vs. geplant</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Engineering views</source>
-        <translation type="unfinished"></translation>
+        <translation>Technikansichten</translation>
     </message>
     <message>
         <location line="+21"/>
         <source>Curve to run on the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Kurve, die der Roboter fahren soll</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Run on robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausführen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Run the chosen curve on the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Gewählte Kurve am Roboter ausführen</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Export CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV-Export…</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>CSV samples (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV-Abtastwerte (*.csv)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Export JSON…</source>
-        <translation type="unfinished"></translation>
+        <translation>JSON-Export…</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>JSON samples and metrics (*.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>JSON-Abtastwerte und Kennzahlen (*.json)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Export PNG…</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG-Export…</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>PNG image (*.png)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG-Bild (*.png)</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Export SVG…</source>
-        <translation type="unfinished"></translation>
+        <translation>SVG-Export…</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>SVG drawing (*.svg)</source>
-        <translation type="unfinished"></translation>
+        <translation>SVG-Zeichnung (*.svg)</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Engineering status</source>
-        <translation type="unfinished"></translation>
+        <translation>Status der Technikansicht</translation>
     </message>
     <message>
         <location line="+19"/>
         <source>%1 of %2 curves could not be planned: see the table.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 von %2 Kurven konnten nicht geplant werden: siehe Tabelle.</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Planned %1 curves in %2 ms.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Kurven in %2 ms geplant.</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>Telemetry arrived, but no curve was run from this screen.</source>
-        <translation type="unfinished"></translation>
+        <translation>Telemetrie empfangen, aber von dieser Ansicht aus wurde keine Kurve ausgeführt.</translation>
     </message>
     <message>
         <location line="+27"/>
         <source>Asked the robot to run %1 (%2 s).</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter angewiesen, %1 auszuführen (%2 s).</translation>
     </message>
     <message>
         <location line="+22"/>
         <source>spoonbot profile comparison</source>
-        <translation type="unfinished"></translation>
+        <translation>spoonbot-Profilvergleich</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Export</source>
-        <translation type="unfinished"></translation>
+        <translation>Exportieren</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Wrote %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben.</translation>
     </message>
 </context>
 <context>
@@ -670,87 +608,87 @@
     <message>
         <location filename="../../ui/teach/jogpanel.cpp" line="+29"/>
         <source>Joints [°]</source>
-        <translation type="unfinished"></translation>
+        <translation>Gelenke [°]</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Joint %1 slider</source>
-        <translation type="unfinished"></translation>
+        <translation>Schieberegler Gelenk %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Joint %1 angle in degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>Winkel von Gelenk %1 in Grad</translation>
     </message>
     <message>
         <location line="+2"/>
         <source> °</source>
-        <translation type="unfinished"></translation>
+        <translation> °</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Joint %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Gelenk %1</translation>
     </message>
     <message>
         <location line="+21"/>
         <source>Move the spoon (kept level)</source>
-        <translation type="unfinished"></translation>
+        <translation>Löffel bewegen (bleibt waagerecht)</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Up</source>
-        <translation type="unfinished"></translation>
+        <translation>Hoch</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Down</source>
-        <translation type="unfinished"></translation>
+        <translation>Runter</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Left</source>
-        <translation type="unfinished"></translation>
+        <translation>Links</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Right</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechts</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Away</source>
-        <translation type="unfinished"></translation>
+        <translation>Vor</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Toward</source>
-        <translation type="unfinished"></translation>
+        <translation>Zurück</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Spoon %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Löffel %1</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Step size</source>
-        <translation type="unfinished"></translation>
+        <translation>Schrittweite</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>%1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 mm</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Step:</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt:</translation>
     </message>
     <message>
         <location line="+44"/>
         <source>Cannot move the spoon there: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Löffel kann nicht dorthin bewegt werden: %1</translation>
     </message>
 </context>
 <context>
@@ -758,125 +696,125 @@
     <message>
         <location filename="../../ui/engineering/jointvectoreditor.cpp" line="+16"/>
         <source>typed angles</source>
-        <translation type="unfinished"></translation>
+        <translation>eingegebene Winkel</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>%1 saved pose</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: gespeicherte Pose</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Pose</translation>
     </message>
     <message>
         <location line="+11"/>
         <source>%1 joint %2 [deg]</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Gelenk %2 [deg]</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Joint %1, %2° to %3°</source>
-        <translation type="unfinished"></translation>
+        <translation>Gelenk %1, %2° bis %3°</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>J%1</source>
-        <translation type="unfinished"></translation>
+        <translation>J%1</translation>
     </message>
 </context>
 <context>
     <name>spoonbot::MainWindow</name>
     <message>
-        <location filename="../../ui/mainwindow.cpp" line="+24"/>
+        <location filename="../../ui/mainwindow.cpp" line="+41"/>
         <source>spoonbot</source>
-        <translation type="unfinished"></translation>
+        <translation>spoonbot</translation>
     </message>
     <message>
         <location line="+10"/>
         <source>Screens</source>
-        <translation type="unfinished"></translation>
+        <translation>Ansichten</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Feed</source>
-        <translation type="unfinished"></translation>
+        <translation>Essen geben</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Teach</source>
-        <translation type="unfinished"></translation>
+        <translation>Einlernen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Engineering</source>
-        <translation type="unfinished"></translation>
+        <translation>Technik</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>3D view</source>
-        <translation type="unfinished"></translation>
+        <translation>3D-Ansicht</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Settings</source>
-        <translation type="unfinished"></translation>
+        <translation>Einstellungen</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+30"/>
         <source>%1 (not saved: %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (nicht gespeichert: %2)</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+27"/>
         <source>Not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht verbunden</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Connecting…</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung wird hergestellt…</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>%1 — firmware %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 — Firmware %2</translation>
     </message>
     <message>
         <location line="+13"/>
         <source>Moving — %1</source>
-        <translation type="unfinished"></translation>
+        <translation>In Bewegung — %1</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>STOPPED — the arm holds still. Press Clear stop when it is safe.</source>
-        <translation type="unfinished"></translation>
+        <translation>GESTOPPT — der Arm steht still. Drücken Sie „Stopp aufheben“, wenn es sicher ist.</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Fault: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Störung: %1</translation>
     </message>
     <message>
         <location line="+14"/>
         <source>none chosen</source>
-        <translation type="unfinished"></translation>
+        <translation>keines gewählt</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
         <source>Home</source>
-        <translation type="unfinished"></translation>
+        <translation>Grundstellung</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Schale %1</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Mund</translation>
     </message>
 </context>
 <context>
@@ -884,67 +822,67 @@
     <message>
         <location filename="../../ui/engineering/measuredview.cpp" line="+19"/>
         <source>Measured vs planned joint angle</source>
-        <translation type="unfinished"></translation>
+        <translation>Gemessener vs. geplanter Gelenkwinkel</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Measured versus planned chart</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramm gemessen gegenüber geplant</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Run a curve on the robot to compare what it did with the plan.</source>
-        <translation type="unfinished"></translation>
+        <translation>Führen Sie eine Kurve am Roboter aus, um seine Bewegung mit dem Plan zu vergleichen.</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Tracking summary</source>
-        <translation type="unfinished"></translation>
+        <translation>Zusammenfassung der Folgegenauigkeit</translation>
     </message>
     <message>
         <location line="+13"/>
         <source>time t [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit t [s]</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>joint angle q [°]</source>
-        <translation type="unfinished"></translation>
+        <translation>Gelenkwinkel q [°]</translation>
     </message>
     <message>
         <location line="+34"/>
         <source>J%1 planned</source>
-        <translation type="unfinished"></translation>
+        <translation>J%1 geplant</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>J%1 setpoint</source>
-        <translation type="unfinished"></translation>
+        <translation>J%1 Sollwert</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>J%1 measured</source>
-        <translation type="unfinished"></translation>
+        <translation>J%1 gemessen</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>%1 samples over %2 s. Largest setpoint deviation from the plan: %3° (J%4).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Abtastwerte über %2 s. Größte Abweichung des Sollwerts vom Plan: %3° (J%4).</translation>
     </message>
     <message>
         <location line="+8"/>
         <source> Largest measured deviation: %1° (J%2).</source>
-        <translation type="unfinished"></translation>
+        <translation> Größte gemessene Abweichung: %1° (J%2).</translation>
     </message>
     <message>
         <location line="+2"/>
         <source> The arm reports no measured angles.</source>
-        <translation type="unfinished"></translation>
+        <translation> Der Arm meldet keine gemessenen Winkel.</translation>
     </message>
     <message>
         <location line="+2"/>
         <source> IMU: largest deviation from 1 g is %1 m/s².</source>
-        <translation type="unfinished"></translation>
+        <translation> IMU: Die größte Abweichung von 1 g beträgt %1 m/s².</translation>
     </message>
 </context>
 <context>
@@ -952,126 +890,181 @@
     <message>
         <location filename="../../ui/engineering/metricstable.cpp" line="+26"/>
         <source>Curve</source>
-        <translation type="unfinished"></translation>
+        <translation>Kurve</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Joint</source>
-        <translation type="unfinished"></translation>
+        <translation>Gelenk</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>T [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>T [s]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>peak |v| [°/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>max |v| [°/s]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>at t [s]</source>
-        <translation type="unfinished"></translation>
+        <translation>bei t [s]</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>peak |a| [°/s²]</source>
-        <translation type="unfinished"></translation>
+        <translation>max |a| [°/s²]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>peak |j| [°/s³]</source>
-        <translation type="unfinished"></translation>
+        <translation>max |j| [°/s³]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>v(0) [°/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>v(0) [°/s]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>v(T/2) [°/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>v(T/2) [°/s]</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>v(T) [°/s]</source>
-        <translation type="unfinished"></translation>
+        <translation>v(T) [°/s]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>a(0) [°/s²]</source>
-        <translation type="unfinished"></translation>
+        <translation>a(0) [°/s²]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>a(T/2) [°/s²]</source>
-        <translation type="unfinished"></translation>
+        <translation>a(T/2) [°/s²]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>a(T) [°/s²]</source>
-        <translation type="unfinished"></translation>
+        <translation>a(T) [°/s²]</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>tilt [°]</source>
-        <translation type="unfinished"></translation>
+        <translation>Neigung [°]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>spill [°]</source>
-        <translation type="unfinished"></translation>
+        <translation>Verschütten [°]</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>limits</source>
-        <translation type="unfinished"></translation>
+        <translation>Grenzwerte</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Metrics of the compared curves</source>
-        <translation type="unfinished"></translation>
+        <translation>Kennzahlen der verglichenen Kurven</translation>
     </message>
     <message>
         <location line="+18"/>
         <source>not planned: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht geplant: %1</translation>
     </message>
     <message>
         <location line="+14"/>
         <location line="+50"/>
         <source>J%1</source>
-        <translation type="unfinished"></translation>
+        <translation>J%1</translation>
     </message>
     <message>
         <location line="-36"/>
         <source>within</source>
-        <translation type="unfinished"></translation>
+        <translation>eingehalten</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>unbounded</source>
-        <translation type="unfinished"></translation>
+        <translation>unbegrenzt</translation>
     </message>
     <message>
         <location line="+22"/>
         <source>broken: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>verletzt: %1</translation>
     </message>
 </context>
 <context>
     <name>spoonbot::ModelTable</name>
     <message>
-        <location filename="../../ui/settings/modeltable.cpp" line="-62"/>
-        <source>Joint %1</source>
-        <translation type="unfinished"></translation>
+        <location filename="../../ui/settings/modeltable.cpp" line="+67"/>
+        <source>a [mm]</source>
+        <translation>a [mm]</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+1"/>
+        <source>α [°]</source>
+        <translation>α [°]</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>d [mm]</source>
+        <translation>d [mm]</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>θ offset [°]</source>
+        <translation>θ-Offset [°]</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Min [°]</source>
+        <translation>Min [°]</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Max [°]</source>
+        <translation>Max [°]</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Velocity [°/s]</source>
+        <translation>Geschw. [°/s]</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Acceleration [°/s²]</source>
+        <translation>Beschl. [°/s²]</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Jerk [°/s³]</source>
+        <translation>Ruck [°/s³]</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Zero pulse [µs]</source>
+        <translation>Nullimpuls [µs]</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>µs per °</source>
+        <translation>µs pro °</translation>
+    </message>
+    <message>
+        <location line="-64"/>
+        <source>Joint %1</source>
+        <translation>Gelenk %1</translation>
+    </message>
+    <message>
+        <location line="+33"/>
         <source>Joint %1, %2: &quot;%3&quot; is not a number.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gelenk %1, %2: „%3“ ist keine Zahl.</translation>
     </message>
 </context>
 <context>
@@ -1079,39 +1072,39 @@
     <message>
         <location filename="../../ui/view3d/playbackbar.cpp" line="+22"/>
         <source>Play or pause the plan</source>
-        <translation type="unfinished"></translation>
+        <translation>Plan abspielen oder anhalten</translation>
     </message>
     <message>
         <location line="+1"/>
         <location line="+39"/>
         <source>Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Pause</translation>
     </message>
     <message>
         <location line="-38"/>
         <source>Plan time</source>
-        <translation type="unfinished"></translation>
+        <translation>Planzeit</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Drag to show the arm at any time of the plan</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziehen, um den Arm zu jedem Zeitpunkt des Plans zu zeigen</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Plan time and duration</source>
-        <translation type="unfinished"></translation>
+        <translation>Planzeit und Dauer</translation>
     </message>
     <message>
         <location line="+2"/>
         <location line="+27"/>
         <source>%1 s / %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s / %2 s</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Play</source>
-        <translation type="unfinished"></translation>
+        <translation>Abspielen</translation>
     </message>
 </context>
 <context>
@@ -1119,129 +1112,169 @@
     <message>
         <location filename="../../ui/teach/profilebar.cpp" line="+20"/>
         <source>User profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Benutzerprofil</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>User profile:</source>
-        <translation type="unfinished"></translation>
+        <translation>Benutzerprofil:</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>New…</source>
-        <translation type="unfinished"></translation>
+        <translation>Neu…</translation>
     </message>
     <message>
         <location line="+0"/>
         <location line="+49"/>
         <source>New profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Neues Profil</translation>
     </message>
     <message>
         <location line="-48"/>
         <source>Rename…</source>
-        <translation type="unfinished"></translation>
+        <translation>Umbenennen…</translation>
     </message>
     <message>
         <location line="+0"/>
         <location line="+61"/>
         <source>Rename profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Profil umbenennen</translation>
     </message>
     <message>
         <location line="-60"/>
         <source>Duplicate…</source>
-        <translation type="unfinished"></translation>
+        <translation>Duplizieren…</translation>
     </message>
     <message>
         <location line="+0"/>
         <location line="+73"/>
         <source>Duplicate profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Profil duplizieren</translation>
     </message>
     <message>
         <location line="-72"/>
         <source>Delete…</source>
-        <translation type="unfinished"></translation>
+        <translation>Löschen…</translation>
     </message>
     <message>
         <location line="+0"/>
         <location line="+89"/>
         <source>Delete profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Profil löschen</translation>
     </message>
     <message>
         <location line="-66"/>
         <source>No user profile yet: press New… to create one.</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch kein Benutzerprofil: Drücken Sie „Neu…“, um eines anzulegen.</translation>
     </message>
     <message>
         <location line="+12"/>
         <source>Profile &quot;%1&quot; could not be read, so it was not used and the file was kept as it is: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Profil „%1“ konnte nicht gelesen werden. Es wurde daher nicht verwendet, und die Datei bleibt unverändert: %2</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Profile &quot;%1&quot; is in use.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Profil „%1“ wird verwendet.</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Name of the person:</source>
-        <translation type="unfinished"></translation>
+        <translation>Name der Person:</translation>
     </message>
     <message>
         <location line="+13"/>
         <source>New name:</source>
-        <translation type="unfinished"></translation>
+        <translation>Neuer Name:</translation>
     </message>
     <message>
         <location line="+13"/>
         <source>Name of the copy:</source>
-        <translation type="unfinished"></translation>
+        <translation>Name der Kopie:</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>%1 (copy)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (Kopie)</translation>
     </message>
     <message>
         <location line="+17"/>
         <source>Delete the profile &quot;%1&quot; and all its taught poses? This cannot be undone.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Profil „%1“ und alle eingelernten Positionen löschen? Das kann nicht rückgängig gemacht werden.</translation>
     </message>
 </context>
 <context>
     <name>spoonbot::ProfilePicker</name>
     <message>
-        <location filename="../../ui/engineering/profilepicker.cpp" line="+4"/>
+        <location filename="../../ui/engineering/profilepicker.cpp" line="+19"/>
+        <source>parabolic (paper)</source>
+        <translation>parabolisch (Paper)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>cubic</source>
+        <translation>kubisch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>quintic</source>
+        <translation>quintisch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>septic</source>
+        <translation>septisch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>nonic</source>
+        <translation>nonisch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>LSPB</source>
+        <translation>LSPB</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>cycloidal</source>
+        <translation>zykloidisch</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>S-curve</source>
+        <translation>S-Kurve</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>Profiles</source>
-        <translation type="unfinished"></translation>
+        <translation>Bewegungsprofile</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>Compare %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 vergleichen</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>poly:N</source>
-        <translation type="unfinished"></translation>
+        <translation>poly:N</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Compare a polynomial of order N</source>
-        <translation type="unfinished"></translation>
+        <translation>Polynom der Ordnung N vergleichen</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>N = </source>
-        <translation type="unfinished"></translation>
+        <translation>N = </translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Polynomial order N</source>
-        <translation type="unfinished"></translation>
+        <translation>Polynomordnung N</translation>
     </message>
 </context>
 <context>
@@ -1249,118 +1282,148 @@
     <message>
         <location filename="../../ui/settings/settingsscreen.cpp" line="+25"/>
         <source>Settings message</source>
-        <translation type="unfinished"></translation>
+        <translation>Meldung der Einstellungen</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>Connection</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Robot port</source>
-        <translation type="unfinished"></translation>
+        <translation>Anschluss des Roboters</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Look again</source>
-        <translation type="unfinished"></translation>
+        <translation>Erneut suchen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Look for robots again</source>
-        <translation type="unfinished"></translation>
+        <translation>Erneut nach Robotern suchen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbinden</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Connect to the chosen robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit dem gewählten Roboter verbinden</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>Trennen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Disconnect the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung zum Roboter trennen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Flash firmware</source>
+        <translation>Firmware aufspielen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Write the spoonbot firmware to the chosen Arduino</source>
+        <translation>Die spoonbot-Firmware auf den gewählten Arduino schreiben</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Robot:</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter:</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+12"/>
+        <source>Firmware written. Press Connect.</source>
+        <translation>Firmware geschrieben. Drücken Sie Verbinden.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>%1 Press Flash firmware to install the spoonbot firmware.</source>
+        <translation>%1 Drücken Sie Firmware aufspielen, um die spoonbot-Firmware zu installieren.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>Robot configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboterkonfiguration</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>DH table: link length a, twist alpha, offset d, angle offset theta</source>
-        <translation type="unfinished"></translation>
+        <translation>DH-Tabelle: Gliedlänge a, Verwindung alpha, Versatz d, Winkelversatz theta</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Joint limits and calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Gelenkgrenzwerte und Kalibrierung</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Check and apply</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüfen und übernehmen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Check and apply the robot configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboterkonfiguration prüfen und übernehmen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Restore defaults</source>
-        <translation type="unfinished"></translation>
+        <translation>Standardwerte wiederherstellen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Restore the default robot configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>Standard-Roboterkonfiguration wiederherstellen</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>Geometry (standard DH, paper eq. 9)</source>
-        <translation type="unfinished"></translation>
+        <translation>Geometrie (Standard-DH, Paper Gl. 9)</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Joint limits and servo calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Gelenkgrenzwerte und Servokalibrierung</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+32"/>
+        <source>The simulated robot needs no firmware: choose the Arduino&apos;s port.</source>
+        <translation>Der simulierte Roboter braucht keine Firmware: Wählen Sie den Anschluss des Arduino.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Writing the firmware to %1…</source>
+        <translation>Firmware wird auf %1 geschrieben…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <source>Connecting to %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung mit %1 wird hergestellt…</translation>
     </message>
     <message>
         <location line="+14"/>
         <location line="+10"/>
         <source>Not applied: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht übernommen: %1</translation>
     </message>
     <message>
         <location line="-1"/>
         <source>Applied and saved to %1. Reconnect the robot to send it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Übernommen und in %1 gespeichert. Verbinden Sie den Roboter neu, um sie zu senden.</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>The built-in robot configuration is in use again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die eingebaute Roboterkonfiguration wird wieder verwendet.</translation>
     </message>
 </context>
 <context>
@@ -1368,62 +1431,62 @@
     <message>
         <location filename="../../ui/stopbar.cpp" line="+43"/>
         <source>STOP</source>
-        <translation type="unfinished"></translation>
+        <translation>STOPP</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Stop the robot</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter stoppen</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Stops the arm at once (Esc). It stays stopped until you press Clear stop.</source>
-        <translation type="unfinished"></translation>
+        <translation>Stoppt den Arm sofort (Esc). Er bleibt gestoppt, bis Sie „Stopp aufheben“ drücken.</translation>
     </message>
     <message>
         <location line="+9"/>
         <source>Clear stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Stopp aufheben</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Clear the stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Stopp aufheben</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>The arm may move again after this</source>
-        <translation type="unfinished"></translation>
+        <translation>Danach darf sich der Arm wieder bewegen</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>Connection</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Robot state</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboterzustand</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>User profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Benutzerprofil</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Robot:</source>
-        <translation type="unfinished"></translation>
+        <translation>Roboter:</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>State:</source>
-        <translation type="unfinished"></translation>
+        <translation>Zustand:</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Profile:</source>
-        <translation type="unfinished"></translation>
+        <translation>Profil:</translation>
     </message>
 </context>
 <context>
@@ -1431,142 +1494,279 @@
     <message>
         <location filename="../../ui/teach/teachscreen.cpp" line="+45"/>
         <source>Teach message</source>
-        <translation type="unfinished"></translation>
+        <translation>Meldung beim Einlernen</translation>
     </message>
     <message>
         <location line="+25"/>
         <source>The arm cannot move now: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Arm kann sich jetzt nicht bewegen: %1</translation>
     </message>
     <message>
         <location line="+24"/>
         <source>Save this pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Diese Position speichern</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Save as Home</source>
-        <translation type="unfinished"></translation>
+        <translation>Als Grundstellung speichern</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Save as home</source>
-        <translation type="unfinished"></translation>
+        <translation>Als Grundstellung speichern</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Save as Mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Als Mundposition speichern</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Save as mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Als Mundposition speichern</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Save as Bowl</source>
-        <translation type="unfinished"></translation>
+        <translation>Als Schale speichern</translation>
     </message>
     <message>
         <location line="+0"/>
         <source>Save as bowl</source>
-        <translation type="unfinished"></translation>
+        <translation>Als Schale speichern</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Bowl number</source>
-        <translation type="unfinished"></translation>
+        <translation>Nummer der Schale</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Bowl </source>
-        <translation type="unfinished"></translation>
+        <translation>Schale </translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Dip depth in millimetres</source>
-        <translation type="unfinished"></translation>
+        <translation>Eintauchtiefe in Millimetern</translation>
     </message>
     <message>
         <location line="+3"/>
         <source> mm deep</source>
-        <translation type="unfinished"></translation>
+        <translation> mm tief</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Scoop length in millimetres</source>
-        <translation type="unfinished"></translation>
+        <translation>Schöpflänge in Millimetern</translation>
     </message>
     <message>
         <location line="+3"/>
         <source> mm scoop</source>
-        <translation type="unfinished"></translation>
+        <translation> mm Schöpfweg</translation>
     </message>
     <message>
         <location line="+18"/>
         <source>Test: move to a saved pose</source>
-        <translation type="unfinished"></translation>
+        <translation>Test: eine gespeicherte Position anfahren</translation>
     </message>
     <message>
         <location line="+3"/>
         <source>Move to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 anfahren</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>Home</source>
-        <translation type="unfinished"></translation>
+        <translation>Grundstellung</translation>
     </message>
     <message>
         <location line="+2"/>
         <source>Bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Schale %1</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>Mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Mund</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>Choose or create a user profile first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Wählen oder erstellen Sie zuerst ein Benutzerprofil.</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>home</source>
-        <translation type="unfinished"></translation>
+        <translation>Grundstellung</translation>
     </message>
     <message>
         <location line="+1"/>
         <source>mouth</source>
-        <translation type="unfinished"></translation>
+        <translation>Mundposition</translation>
     </message>
     <message>
         <location line="+6"/>
         <source>bowl %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Schale %1</translation>
     </message>
     <message>
         <location line="+8"/>
         <source>Not saved as %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Nicht als %1 gespeichert: %2</translation>
     </message>
     <message>
         <location line="+4"/>
         <source>Saved as %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Als %1 gespeichert.</translation>
     </message>
     <message>
         <location line="+7"/>
         <source>%1 is not taught yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ist noch nicht eingelernt.</translation>
     </message>
     <message>
         <location line="+5"/>
         <source>Cannot move to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht angefahren werden: %2</translation>
+    </message>
+</context>
+<context>
+    <name>spoonbot::session::FeedingSession</name>
+    <message>
+        <location filename="../../core/session/feedingsession.cpp" line="+49"/>
+        <source>Stopped. Press Clear stop when it is safe.</source>
+        <translation>Gestoppt. Drücken Sie Stopp aufheben, sobald es sicher ist.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Robot fault: %1. Press Clear stop to try again.</source>
+        <translation>Roboterfehler: %1. Drücken Sie Stopp aufheben, um es erneut zu versuchen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The robot is not connected. Choose it on the Settings screen.</source>
+        <translation>Der Roboter ist nicht verbunden. Wählen Sie ihn unter Einstellungen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connecting to the robot…</source>
+        <translation>Verbindung zum Roboter wird hergestellt…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The arm is busy with a movement.</source>
+        <translation>Der Arm führt gerade eine Bewegung aus.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Press Done first: the spoon is at the mouth.</source>
+        <translation>Drücken Sie zuerst Fertig: Der Löffel ist am Mund.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Choose or create a user profile on the Teach screen.</source>
+        <translation>Wählen oder erstellen Sie ein Benutzerprofil unter Einlernen.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>home</source>
+        <translation>Grundstellung</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>bowl %1</source>
+        <translation>Schale %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>mouth</source>
+        <translation>Mundposition</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Not taught yet: %1. Teach it on the Teach screen.</source>
+        <translation>Noch nicht eingelernt: %1. Lernen Sie es unter Einlernen ein.</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <location line="+242"/>
+        <source>Not connected</source>
+        <translation>Nicht verbunden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Connecting</source>
+        <translation>Verbindet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Ready</source>
+        <translation>Bereit</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Moving</source>
+        <translation>In Bewegung</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Paused</source>
+        <translation>Angehalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Waiting for Done</source>
+        <translation>Wartet auf Fertig</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Stopped</source>
+        <translation>Gestoppt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Fault</source>
+        <translation>Fehler</translation>
+    </message>
+</context>
+<context>
+    <name>spoonbot::session::ProfileStore</name>
+    <message>
+        <location filename="../../core/session/profilestore.cpp" line="+58"/>
+        <source>%1: cannot read: %2</source>
+        <translation>%1: kann nicht gelesen werden: %2</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: %2 bytes; a profile file has at most %3</source>
+        <translation>%1: %2 Bytes; eine Profildatei hat höchstens %3</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1 was kept and not replaced: %2. Rename or delete that file first.</source>
+        <translation>%1 wurde behalten und nicht ersetzt: %2. Benennen Sie diese Datei zuerst um oder löschen Sie sie.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: cannot create the profile folder</source>
+        <translation>%1: Der Profilordner kann nicht angelegt werden</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <location line="+3"/>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <location line="+50"/>
+        <source>%1: cannot delete</source>
+        <translation>%1: kann nicht gelöscht werden</translation>
     </message>
 </context>
 </TS>

@@ -16,14 +16,14 @@ struct Named
     const char *text;
 };
 
-const Named kNamed[] = {{"parabolic", QT_TRANSLATE_NOOP("ProfilePicker", "parabolic (paper)")},
-                        {"cubic", QT_TRANSLATE_NOOP("ProfilePicker", "cubic")},
-                        {"quintic", QT_TRANSLATE_NOOP("ProfilePicker", "quintic")},
-                        {"septic", QT_TRANSLATE_NOOP("ProfilePicker", "septic")},
-                        {"nonic", QT_TRANSLATE_NOOP("ProfilePicker", "nonic")},
-                        {"lspb", QT_TRANSLATE_NOOP("ProfilePicker", "LSPB")},
-                        {"cycloidal", QT_TRANSLATE_NOOP("ProfilePicker", "cycloidal")},
-                        {"scurve", QT_TRANSLATE_NOOP("ProfilePicker", "S-curve")}};
+const Named kNamed[] = {{"parabolic", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "parabolic (paper)")},
+                        {"cubic", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "cubic")},
+                        {"quintic", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "quintic")},
+                        {"septic", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "septic")},
+                        {"nonic", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "nonic")},
+                        {"lspb", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "LSPB")},
+                        {"cycloidal", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "cycloidal")},
+                        {"scurve", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "S-curve")}};
 
 } // namespace
 

@@ -64,10 +64,10 @@ QString ModelTable::readInto(RobotModel &model) const
 std::vector<ModelColumn> dhColumns()
 {
     return {
-        {QT_TRANSLATE_NOOP("ModelTable", "a [mm]"), [](RobotModel &m, std::size_t j) -> double & { return m.dh[j].aMm; }},
-        {QT_TRANSLATE_NOOP("ModelTable", "α [°]"), [](RobotModel &m, std::size_t j) -> double & { return m.dh[j].alphaDeg; }},
-        {QT_TRANSLATE_NOOP("ModelTable", "d [mm]"), [](RobotModel &m, std::size_t j) -> double & { return m.dh[j].dMm; }},
-        {QT_TRANSLATE_NOOP("ModelTable", "θ offset [°]"),
+        {QT_TRANSLATE_NOOP("spoonbot::ModelTable", "a [mm]"), [](RobotModel &m, std::size_t j) -> double & { return m.dh[j].aMm; }},
+        {QT_TRANSLATE_NOOP("spoonbot::ModelTable", "α [°]"), [](RobotModel &m, std::size_t j) -> double & { return m.dh[j].alphaDeg; }},
+        {QT_TRANSLATE_NOOP("spoonbot::ModelTable", "d [mm]"), [](RobotModel &m, std::size_t j) -> double & { return m.dh[j].dMm; }},
+        {QT_TRANSLATE_NOOP("spoonbot::ModelTable", "θ offset [°]"),
          [](RobotModel &m, std::size_t j) -> double & { return m.dh[j].thetaOffsetDeg; }},
     };
 }
@@ -75,17 +75,17 @@ std::vector<ModelColumn> dhColumns()
 std::vector<ModelColumn> limitColumns()
 {
     return {
-        {QT_TRANSLATE_NOOP("ModelTable", "Min [°]"), [](RobotModel &m, std::size_t j) -> double & { return m.limits[j].minDeg; }},
-        {QT_TRANSLATE_NOOP("ModelTable", "Max [°]"), [](RobotModel &m, std::size_t j) -> double & { return m.limits[j].maxDeg; }},
-        {QT_TRANSLATE_NOOP("ModelTable", "Velocity [°/s]"),
+        {QT_TRANSLATE_NOOP("spoonbot::ModelTable", "Min [°]"), [](RobotModel &m, std::size_t j) -> double & { return m.limits[j].minDeg; }},
+        {QT_TRANSLATE_NOOP("spoonbot::ModelTable", "Max [°]"), [](RobotModel &m, std::size_t j) -> double & { return m.limits[j].maxDeg; }},
+        {QT_TRANSLATE_NOOP("spoonbot::ModelTable", "Velocity [°/s]"),
          [](RobotModel &m, std::size_t j) -> double & { return m.limits[j].maxVelocityDegS; }},
-        {QT_TRANSLATE_NOOP("ModelTable", "Acceleration [°/s²]"),
+        {QT_TRANSLATE_NOOP("spoonbot::ModelTable", "Acceleration [°/s²]"),
          [](RobotModel &m, std::size_t j) -> double & { return m.limits[j].maxAccelDegS2; }},
-        {QT_TRANSLATE_NOOP("ModelTable", "Jerk [°/s³]"),
+        {QT_TRANSLATE_NOOP("spoonbot::ModelTable", "Jerk [°/s³]"),
          [](RobotModel &m, std::size_t j) -> double & { return m.limits[j].maxJerkDegS3; }},
-        {QT_TRANSLATE_NOOP("ModelTable", "Zero pulse [µs]"),
+        {QT_TRANSLATE_NOOP("spoonbot::ModelTable", "Zero pulse [µs]"),
          [](RobotModel &m, std::size_t j) -> double & { return m.calibration[j].zeroPulseUs; }},
-        {QT_TRANSLATE_NOOP("ModelTable", "µs per °"),
+        {QT_TRANSLATE_NOOP("spoonbot::ModelTable", "µs per °"),
          [](RobotModel &m, std::size_t j) -> double & { return m.calibration[j].usPerDeg; }},
     };
 }

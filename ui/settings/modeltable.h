@@ -13,7 +13,7 @@ namespace spoonbot {
 
 struct ModelColumn
 {
-    const char *title;                              //!< QT_TRANSLATE_NOOP("ModelTable", "… [unit]")
+    const char *title;                              //!< QT_TRANSLATE_NOOP("spoonbot::ModelTable", "… [unit]")
     double &(*field)(RobotModel &model, std::size_t joint); //!< the field this column edits
 };
 
