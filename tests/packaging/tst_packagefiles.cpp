@@ -1,6 +1,7 @@
 // The files the package installs for the desktop, read as the system will read them: the
 // udev rule covers exactly the boards spoonbot recognises, the desktop entry and AppStream
-// metadata name each other, the program and the icon.
+// metadata name each other, the program and the icon; the German catalogue is complete and
+// the compiled one translates what the caregiver reads.
 
 #include "common/testmain.h"
 #include "link/portdiscovery.h"
@@ -8,6 +9,8 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
+#include <QTranslator>
+#include <QXmlStreamReader>
 #include <QtTest/QTest>
 
 namespace {
@@ -21,6 +24,7 @@ QString readFile(const QString &path)
 }
 
 const QString kRulesPath = QStringLiteral(SPOONBOT_SOURCE_DIR "/packaging/70-spoonbot.rules");
+const QString kGermanTsPath = QStringLiteral(SPOONBOT_SOURCE_DIR "/resources/translations/spoonbot_de.ts");
 const QString kDesktopPath = QStringLiteral(SPOONBOT_SOURCE_DIR "/packaging/invalid.example.spoonbot.desktop");
 const QString kMetainfoPath = QStringLiteral(SPOONBOT_BINARY_DIR "/packaging/invalid.example.spoonbot.metainfo.xml");
 
@@ -54,6 +58,17 @@ QString desktopValue(const QString &key)
 QString xmlElement(const QString &xml, const QString &pattern)
 {
     return QRegularExpression(pattern).match(xml).captured(1);
+}
+
+//! %1, %L2, %n ... of a message, sorted: a translation must keep every one.
+QStringList placeholders(const QString &text)
+{
+    QStringList found;
+    static const QRegularExpression pattern(QStringLiteral("%L?\\d+|%n"));
+    for (auto it = pattern.globalMatch(text); it.hasNext();)
+        found << it.next().captured();
+    found.sort();
+    return found;
 }
 
 } // namespace
@@ -124,6 +139,42 @@ private slots:
                  QFileInfo(kDesktopPath).fileName());
         QCOMPARE(xmlElement(xml, QStringLiteral("<release version=\"([^\"]+)\"")), QStringLiteral(SPOONBOT_VERSION));
         QVERIFY(!xml.contains(QLatin1Char('@'))); // every @VAR@ was configured
+    }
+
+    void germanCatalogueIsCompleteAndKeepsThePlaceholders()
+    {
+        QFile file(kGermanTsPath);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QXmlStreamReader xml(&file);
+        int messages = 0;
+        QString source;
+        while (!xml.atEnd()) {
+            if (xml.readNext() != QXmlStreamReader::StartElement)
+                continue;
+            if (xml.name() == QLatin1String("source")) {
+                source = xml.readElementText();
+            } else if (xml.name() == QLatin1String("translation")) {
+                ++messages;
+                const bool unfinished = xml.attributes().value(QLatin1String("type")) == QLatin1String("unfinished");
+                const QString translation = xml.readElementText();
+                QVERIFY2(!unfinished && !translation.isEmpty(), qPrintable(QStringLiteral("untranslated: ") + source));
+                QVERIFY2(placeholders(translation) == placeholders(source),
+                         qPrintable(source + QStringLiteral(" -> ") + translation));
+            }
+        }
+        QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+        QVERIFY(messages >= 300);
+    }
+
+    void germanCatalogueTranslatesWhatTheCaregiverReads()
+    {
+        QTranslator german;
+        QVERIFY(german.load(QStringLiteral(SPOONBOT_BINARY_DIR "/packaging/spoonbot_de.qm")));
+        QCOMPARE(german.translate("spoonbot::CaregiverScreen", "Feed"), QStringLiteral("Essen geben"));
+        QCOMPARE(german.translate("spoonbot::StopBar", "STOP"), QStringLiteral("STOPP"));
+        QCOMPARE(german.translate("CaregiverPhase", "To bowl"), QStringLiteral("Zur Schale"));
+        // Looked up under the class's own context, as tr() does.
+        QCOMPARE(german.translate("spoonbot::ModelTable", "Jerk [°/s³]"), QStringLiteral("Ruck [°/s³]"));
     }
 };
 
