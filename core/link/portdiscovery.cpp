@@ -1,5 +1,6 @@
 #include "link/portdiscovery.h"
 
+#include <QCoreApplication>
 #include <QSerialPortInfo>
 
 #include <algorithm>
@@ -45,7 +46,8 @@ PortEntry simulatedEntry()
 
 QString simulatedRobotName()
 {
-    return QStringLiteral("Simulated robot");
+    // Shown on every screen's status bar and in the port list, so in the user's language.
+    return QCoreApplication::translate("PortDiscovery", "Simulated robot");
 }
 
 bool isSimulatedPort(const QString &portName)

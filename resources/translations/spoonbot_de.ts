@@ -40,6 +40,14 @@
     </message>
 </context>
 <context>
+    <name>PortDiscovery</name>
+    <message>
+        <location filename="../../core/link/portdiscovery.cpp" line="+50"/>
+        <source>Simulated robot</source>
+        <translation>Simulierter Roboter</translation>
+    </message>
+</context>
+<context>
     <name>QObject</name>
     <message>
         <location filename="../../ui/engineering/curvecharts.cpp" line="+27"/>
