@@ -11,9 +11,10 @@
 // where range_i = max_i - min_i. Without a seed, seed_i is the middle of joint i's range,
 // which keeps the answer away from the limits. The 1-D search samples lambda every
 // kLambdaStepDeg (at least two segments per interval) over the joint-5 window intersected with
-// the two-link reach, then refines each local minimum (root of d cost / d lambda) and each limit
-// boundary the cost falls toward. Minima closer together than one sample step can be missed;
-// the pose itself is always exact.
+// the two-link reach, then refines each local minimum (root of d cost / d lambda), each limit
+// boundary the cost falls toward, and the limit on both sides of a minimum that lies beyond
+// one. Minima closer together than one sample step can be missed; the pose itself is always
+// exact.
 //
 // The seed's own lambda is tried first; then the segments are searched outward from the one
 // whose cost lower bound is least, and a segment whose bound (joints 2-4 sum to lambda, joint 5

@@ -226,7 +226,14 @@ PlanarSample IkSolverSpoonSearch::stationary(const Step &at, const PlanarSample 
 void IkSolverSpoonSearch::refineBetween(const Step &at, const PlanarSample &p, const PlanarSample &c, Best &best)
 {
     if (p.feasible() && c.feasible() && p.dCost < 0.0 && c.dCost > 0.0) {
-        consider(stationary(at, p, c), at.q1Rad, at.baseCost, best);
+        const PlanarSample low = stationary(at, p, c);
+        consider(low, at.q1Rad, at.baseCost, best);
+        // The cost falls from both samples toward a minimum beyond a limit: on each side the
+        // best feasible point is where that limit is reached.
+        if (!low.feasible()) {
+            consider(boundary(at, p, low), at.q1Rad, at.baseCost, best);
+            consider(boundary(at, c, low), at.q1Rad, at.baseCost, best);
+        }
     } else if (p.feasible() != c.feasible()) {
         // Refine the limit boundary only if the cost falls toward it (NaN: unknown).
         const PlanarSample &in = p.feasible() ? p : c;

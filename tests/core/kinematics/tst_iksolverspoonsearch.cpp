@@ -127,6 +127,13 @@ private slots:
                       -44.364484071586332)
             << joints(40.43624374071841, 142.93881941264297, -7.6655731641402998, 10.183682518410359,
                       -40.896492540742123);
+        // Case 2732 of the offset-spoon run at --cases 5000 --seed 8: the seed puts joint 2 6 deg
+        // below its lower limit, so the cost falls toward a stationary point beyond it from both
+        // neighbouring samples. Returning that segment's feasible sample gave 0.0065676, 8.6%
+        // above this pose's 0.00604957; the optimum is where joint 2 reaches its limit.
+        QTest::newRow("offset spoon, minimum beyond a limit")
+            << offsetSpoonModel() << joints(14.7212317063, 0.431423483732, -6.27659784316, 3.64015610257, -78.1171993333)
+            << joints(9.95643496261, -6.25878355533, -6.34891805814, -5.03500029279, -85.7062775637);
     }
 
     void seedCriterionExactCases()
