@@ -27,27 +27,19 @@ PeakThresholds refineNearLimits(const std::array<JointLimits, kJointCount> &limi
 
 bool above(double value, double limit) { return value > limit + kLimitSlack * std::abs(limit) + 1e-12; }
 
-//! A Cartesian piece whose bounds (cartesianpiece.h) keep every limit cannot break one and is
-//! not sampled; lines are slow, so this is the usual case.
-bool boundsKeepLimits(const SegmentMotion &motion, const std::array<JointLimits, kJointCount> &limits, int rates)
+//! A Cartesian piece's bounds as peaks: a bound has no time of its own.
+MotionPeaks peaksOf(const CartesianPieceBounds &b)
 {
-    const auto *piece = std::get_if<CartesianPiece>(&motion);
-    if (!piece)
-        return false;
-    const CartesianPieceBounds b = piece->bounds();
+    MotionPeaks p;
     for (int j = 0; j < kJointCount; ++j) {
-        const JointLimits &l = limits[static_cast<std::size_t>(j)];
-        const std::array<std::pair<double, double>, 3> rateChecks{
-            {{b.velocityDegS[j], l.maxVelocityDegS}, {b.accelDegS2[j], l.maxAccelDegS2}, {b.jerkDegS3[j], l.maxJerkDegS3}}};
-        if (above(b.highestDeg[j], l.maxDeg) || above(-b.lowestDeg[j], -l.minDeg))
-            return false;
-        for (int m = 1; m <= rates; ++m) {
-            const auto &[bound, limit] = rateChecks[static_cast<std::size_t>(m - 1)];
-            if (above(bound, limit))
-                return false;
-        }
+        const auto u = static_cast<std::size_t>(j);
+        p.highest[u] = Peak{b.highestDeg[j], 0.0};
+        p.lowest[u] = Peak{b.lowestDeg[j], 0.0};
+        p.velocity[u] = Peak{b.velocityDegS[j], 0.0};
+        p.acceleration[u] = Peak{b.accelDegS2[j], 0.0};
+        p.jerk[u] = Peak{b.jerkDegS3[j], 0.0};
     }
-    return true;
+    return p;
 }
 
 void appendViolations(const PlanSegment &segment, const MotionPeaks &peaks,
@@ -91,8 +83,14 @@ std::vector<LimitViolation> findLimitViolations(const JointPlan &plan,
     std::vector<LimitViolation> out;
     const PeakThresholds thresholds = refineNearLimits(limits);
     for (const PlanSegment &segment : plan.segments()) {
-        if (boundsKeepLimits(segment.motion, limits, boundedRates(segment.motion)))
-            continue;
+        // A Cartesian piece whose bounds keep every limit cannot break one and is not sampled;
+        // lines are slow, so this is the usual case.
+        if (const auto *piece = std::get_if<CartesianPiece>(&segment.motion)) {
+            std::vector<LimitViolation> reached;
+            appendViolations(segment, peaksOf(piece->bounds()), limits, reached);
+            if (reached.empty())
+                continue;
+        }
         appendViolations(segment, scanMotionPeaks(segment.motion, thresholds), limits, out);
     }
     return out;
