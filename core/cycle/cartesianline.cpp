@@ -46,9 +46,9 @@ CartesianLinePlanner::CartesianLinePlanner(const RobotModel &model)
 }
 
 Result<std::vector<JointVector>> CartesianLinePlanner::solveNodes(const CartesianLineInput &in, const SpoonPose &start,
-                                                                 double lengthMm, int intervals)
+                                                                 double lengthMm, int intervals, bool &stepTooLarge)
 {
-    m_lastStepTooLarge = false;
+    stepTooLarge = false;
     std::vector<JointVector> nodes;
     nodes.reserve(static_cast<std::size_t>(intervals + 1));
     nodes.push_back(in.startDeg);
@@ -67,8 +67,8 @@ Result<std::vector<JointVector>> CartesianLinePlanner::solveNodes(const Cartesia
             return lineError(in, q.error(), where());
         m_lastFallbacks += m_ik.lastUsedFallback() ? 1 : 0;
         const double step = (*q - nodes.back()).cwiseAbs().maxCoeff();
-        m_lastStepTooLarge = step > kMaxNodeStepDeg;
-        if (m_lastStepTooLarge) {
+        stepTooLarge = step > kMaxNodeStepDeg;
+        if (stepTooLarge) {
             return Error{ErrorCode::Infeasible, in.name + " " + where() + ": inverse kinematics jumps "
                                                     + formatNumber(step, 6) + " deg to another branch; limit is "
                                                     + formatNumber(kMaxNodeStepDeg, 6) + " deg per node"};
@@ -129,10 +129,11 @@ Result<CartesianPiece> CartesianLinePlanner::planLine(const CartesianLineInput &
 
     int intervals = std::max(kMinIntervals, static_cast<int>(std::ceil(lengthMm / kNodeSpacingMm)));
     for (;; intervals *= 2) {
-        Result<std::vector<JointVector>> nodes = solveNodes(in, start, lengthMm, intervals);
+        bool stepTooLarge = false;
+        Result<std::vector<JointVector>> nodes = solveNodes(in, start, lengthMm, intervals, stepTooLarge);
         // A large joint step between nodes may only mean the nodes are too far apart (the arm
         // turns fast near the edge of its reach); it is a branch jump if it stays when they are not.
-        if (!nodes && m_lastStepTooLarge && intervals * 2 <= kMaxIntervals)
+        if (!nodes && stepTooLarge && intervals * 2 <= kMaxIntervals)
             continue;
         if (!nodes)
             return nodes.error();

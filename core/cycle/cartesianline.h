@@ -64,8 +64,9 @@ public:
     int lastFallbacks() const { return m_lastFallbacks; }
 
 private:
+    //! `stepTooLarge`: it failed on a joint step above kMaxNodeStepDeg (more nodes may help).
     Result<std::vector<JointVector>> solveNodes(const CartesianLineInput &input, const SpoonPose &start,
-                                                double lengthMm, int intervals);
+                                                double lengthMm, int intervals, bool &stepTooLarge);
     //! Largest distance from the line [mm] and pitch error [deg] between the nodes.
     std::pair<double, double> deviation(const CartesianPiece &piece, const SpoonPose &start,
                                         const Eigen::Vector3d &directionMm) const;
@@ -74,7 +75,6 @@ private:
     std::array<JointLimits, kJointCount> m_limits{};
     int m_lastNodeCount = 0;
     int m_lastFallbacks = 0;
-    bool m_lastStepTooLarge = false; //!< solveNodes failed on a joint step above kMaxNodeStepDeg
 };
 
 } // namespace spoonbot
