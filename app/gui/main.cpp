@@ -39,15 +39,61 @@ int saveScreenshots(spoonbot::MainWindow &window, const QString &directory)
     return 0;
 }
 
+//! The options of the GUI; built twice when --help or --version runs without a display.
+struct CommandLine {
+    QCommandLineParser parser;
+    const QCommandLineOption screenshot{QStringLiteral("screenshot"),
+                                        QStringLiteral("Save every screen as PNG into DIR and quit."),
+                                        QStringLiteral("DIR")};
+    const QCommandLineOption startup{QStringLiteral("benchmark-startup"),
+                                     QStringLiteral("Print the milliseconds from start to the window shown, and quit.")};
+    const QCommandLineOption port{QStringLiteral("port"), QStringLiteral("Robot port (\"sim\" or a device path)."),
+                                  QStringLiteral("NAME")};
+
+    CommandLine()
+    {
+        parser.setApplicationDescription(
+            QStringLiteral("Drive the spoon-feeding robot arm: feed, teach its poses, plan and compare "
+                           "trajectories. Connects to the saved port, else the first Arduino found, "
+                           "else the simulated robot."));
+        parser.addHelpOption();
+        parser.addVersionOption();
+        parser.addOptions({screenshot, startup, port});
+    }
+};
+
+bool asksForHelpOrVersion(int argc, char **argv)
+{
+    for (int i = 1; i < argc; ++i) {
+        const QByteArray argument(argv[i]);
+        if (argument == "--help" || argument == "-h" || argument == "--help-all" || argument == "--version"
+            || argument == "-v")
+            return true;
+    }
+    return false;
+}
+
+void setApplicationIdentity()
+{
+    QCoreApplication::setApplicationName(QStringLiteral("spoonbot"));
+    QCoreApplication::setOrganizationName(QStringLiteral("spoonbot"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(SPOONBOT_VERSION));
+}
+
 } // namespace
 
 int main(int argc, char **argv)
 {
     const auto processStart = std::chrono::steady_clock::now();
+    // --help and --version print and exit before a QApplication needs a display.
+    if (asksForHelpOrVersion(argc, argv)) {
+        QCoreApplication core(argc, argv);
+        setApplicationIdentity();
+        CommandLine commandLine;
+        commandLine.parser.process(core);
+    }
     QApplication app(argc, argv);
-    QApplication::setApplicationName(QStringLiteral("spoonbot"));
-    QApplication::setOrganizationName(QStringLiteral("spoonbot"));
-    QApplication::setApplicationVersion(QStringLiteral(SPOONBOT_VERSION));
+    setApplicationIdentity();
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/spoonbot/icons/spoonbot.svg")));
     QGuiApplication::setDesktopFileName(QStringLiteral(SPOONBOT_APP_ID));
     // The catalogues are installed in <prefix>/share/spoonbot/translations, beside <prefix>/bin.
@@ -56,18 +102,9 @@ int main(int argc, char **argv)
                         QCoreApplication::applicationDirPath() + QStringLiteral("/" SPOONBOT_TRANSLATIONS_RELATIVE)))
         QCoreApplication::installTranslator(&translator);
 
-    QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Spoon-feeding robot arm"));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    const QCommandLineOption screenshot(QStringLiteral("screenshot"), QStringLiteral("Save every screen as PNG into DIR and quit."),
-                                        QStringLiteral("DIR"));
-    const QCommandLineOption startup(QStringLiteral("benchmark-startup"),
-                                     QStringLiteral("Print the milliseconds from start to the window shown, and quit."));
-    const QCommandLineOption port(QStringLiteral("port"), QStringLiteral("Robot port (\"sim\" or a device path)."),
-                                  QStringLiteral("NAME"));
-    parser.addOptions({screenshot, startup, port});
-    parser.process(app);
+    CommandLine commandLine;
+    const QCommandLineParser &parser = commandLine.parser;
+    commandLine.parser.process(app);
 
     spoonbot::session::AppContext context;
     if (QFile::exists(spoonbot::SettingsScreen::robotFilePath())) {
@@ -77,21 +114,21 @@ int main(int argc, char **argv)
     spoonbot::MainWindow window(context);
     window.resize(1280, 800);
     window.show();
-    context.connectTo(parser.isSet(port) ? parser.value(port) : spoonbot::SettingsScreen::savedPortName());
+    context.connectTo(parser.isSet(commandLine.port) ? parser.value(commandLine.port) : spoonbot::SettingsScreen::savedPortName());
 
-    if (parser.isSet(startup)) {
+    if (parser.isSet(commandLine.startup)) {
         QCoreApplication::processEvents();
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - processStart).count();
         QTextStream(stdout) << "startup_to_window_shown_ms " << ms << '\n';
         return 0;
     }
-    if (parser.isSet(screenshot)) {
+    if (parser.isSet(commandLine.screenshot)) {
         // Let the simulated robot connect so the status shows what a user sees.
         QElapsedTimer waited;
         waited.start();
         while (context.link().state() != spoonbot::link::LinkState::Ready && waited.elapsed() < 5000)
             QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
-        return saveScreenshots(window, parser.value(screenshot));
+        return saveScreenshots(window, parser.value(commandLine.screenshot));
     }
     return app.exec();
 }
