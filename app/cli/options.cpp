@@ -3,6 +3,7 @@
 #include "command.h"
 #include "robotoption.h"
 
+#include <QRegularExpression>
 #include <QTextStream>
 
 #include <cmath>
@@ -92,7 +93,11 @@ std::optional<int> parseArguments(QCommandLineParser &parser, const QStringList 
     if (!parser.parse(arguments))
         return failInput(parser.errorText());
     if (parser.isSet(QStringLiteral("help"))) {
-        QTextStream(stdout) << parser.helpText();
+        // Qt names the executable's full path; people (and the man page) type the subcommand.
+        QString help = parser.helpText();
+        help.replace(QRegularExpression(QStringLiteral("^Usage: \\S+")),
+                     QStringLiteral("Usage: spoonbot-cli ") + arguments.first());
+        QTextStream(stdout) << help;
         return kExitOk;
     }
     if (!parser.positionalArguments().isEmpty())

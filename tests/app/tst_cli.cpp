@@ -53,6 +53,23 @@ private slots:
             QVERIFY2(help.out.contains(command), command);
     }
 
+    void subcommandHelpNamesTheSubcommand_data()
+    {
+        QTest::addColumn<QString>("command");
+        for (const char *command : {"fk", "ik", "plan", "coeffs", "compare", "ports", "run", "cycle", "via", "flash"})
+            QTest::newRow(command) << QString::fromLatin1(command);
+    }
+
+    void subcommandHelpNamesTheSubcommand()
+    {
+        // The man page is written from this text: a build path in it would be wrong everywhere.
+        QFETCH(QString, command);
+        const Run help = runCli({command, QStringLiteral("--help")});
+        QCOMPARE(help.exitCode, 0);
+        const QByteArray usage = help.out.left(help.out.indexOf('\n'));
+        QCOMPARE(usage, QByteArray("Usage: spoonbot-cli " + command.toLatin1() + " [options]"));
+    }
+
     void fkOfTableTwoInitialAngles()
     {
         // DH product of Table II's initial angles (pi, pi/2, 0, 0, -pi/2): the paper's eq. (10)
