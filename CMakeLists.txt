@@ -2,7 +2,6 @@ cmake_minimum_required(VERSION 3.25)
 project(spoonbot
     VERSION 0.1.0
     DESCRIPTION "Spoon-feeding robot arm: trajectory planning, teaching and control"
-    HOMEPAGE_URL "https://example.invalid/spoonbot"
     LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -26,8 +25,8 @@ endif()
 qt_standard_project_setup()
 
 include(GNUInstallDirs)
-# Reverse-DNS id of the desktop entry, AppStream file and Wayland app id (placeholder domain).
-set(SPOONBOT_APP_ID invalid.example.spoonbot)
+# Reverse-DNS id of the desktop entry, AppStream file and Wayland app id: one place for all three.
+set(SPOONBOT_APP_ID org.spoonbot.spoonbot)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SpoonbotWarnings)
 

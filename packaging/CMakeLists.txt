@@ -21,9 +21,30 @@ endif()
 
 # --- Desktop integration ---
 install(FILES 70-spoonbot.rules DESTINATION ${SPOONBOT_UDEV_RULES_DIR})
-install(FILES ${SPOONBOT_APP_ID}.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-configure_file(${SPOONBOT_APP_ID}.metainfo.xml.in ${CMAKE_CURRENT_BINARY_DIR}/${SPOONBOT_APP_ID}.metainfo.xml @ONLY)
+install(FILES spoonbot.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications RENAME ${SPOONBOT_APP_ID}.desktop)
+# AppStream wants web addresses for screenshots. The project has no web site yet, so the
+# README's screenshots are listed only when a release build says where resources/screenshots/
+# is published (e.g. -DSPOONBOT_SCREENSHOT_BASE_URL=https://…/resources/screenshots).
+set(SPOONBOT_SCREENSHOT_BASE_URL "" CACHE STRING "https address of resources/screenshots/ for the AppStream entry; empty: none")
+include(${CMAKE_CURRENT_SOURCE_DIR}/metainfoscreenshots.cmake)
+spoonbot_metainfo_screenshots("${SPOONBOT_SCREENSHOT_BASE_URL}" SPOONBOT_METAINFO_SCREENSHOTS)
+configure_file(spoonbot.metainfo.xml.in ${CMAKE_CURRENT_BINARY_DIR}/${SPOONBOT_APP_ID}.metainfo.xml @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/${SPOONBOT_APP_ID}.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+
+# --- Licence and Debian documentation (share/doc/spoonbot/) ---
+set(SPOONBOT_DOC_DIR ${CMAKE_INSTALL_DATADIR}/doc/spoonbot)
+install(FILES debian/copyright DESTINATION ${SPOONBOT_DOC_DIR})
+find_program(GZIP_EXECUTABLE gzip REQUIRED)
+set(spoonbot_changelog_gz ${CMAKE_CURRENT_BINARY_DIR}/changelog.Debian.gz)
+# -n: no name or time stamp inside, so the package is reproducible.
+add_custom_command(OUTPUT ${spoonbot_changelog_gz}
+    COMMAND ${GZIP_EXECUTABLE} -9n -c ${CMAKE_CURRENT_SOURCE_DIR}/debian/changelog > ${spoonbot_changelog_gz}
+    DEPENDS debian/changelog
+    COMMENT "Compressing the Debian changelog"
+    VERBATIM)
+add_custom_target(spoonbot-changelog ALL DEPENDS ${spoonbot_changelog_gz})
+install(FILES ${spoonbot_changelog_gz} DESTINATION ${SPOONBOT_DOC_DIR})
+include(${CMAKE_CURRENT_SOURCE_DIR}/manpages.cmake)
 
 # The app icon: the SVG as drawn, plus PNG sizes rendered at build time with QSvgRenderer.
 set(SPOONBOT_ICON_SVG ${PROJECT_SOURCE_DIR}/resources/icons/spoonbot.svg)
@@ -85,27 +106,19 @@ set(CPACK_PACKAGE_NAME spoonbot)
 set(CPACK_PACKAGE_VENDOR "The spoonbot developers")
 set(CPACK_PACKAGE_CONTACT "The spoonbot developers <spoonbot@example.invalid>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "drive a spoon-feeding robot arm and plan its trajectories")
-set(CPACK_PACKAGE_DESCRIPTION
-    "spoonbot drives a five-joint spoon-feeding robot arm (Arduino Mega 2560, five hobby\n"
-    "servos, MPU6050) for people who cannot feed themselves. A caregiver teaches the bowl\n"
-    "and mouth poses and presses Feed; the arm brings the spoon to the mouth kept level.\n"
-    "Engineers plan and compare joint trajectories of many polynomial orders and stream\n"
-    "them to the robot. Without a robot it runs on a simulated one.\n"
-    ".\n"
-    "The package contains the GUI (spoonbot), the command-line tool (spoonbot-cli), the\n"
-    "firmware and `spoonbot-cli flash` to write it with avrdude, and a udev rule giving\n"
-    "the logged-in user access to the robot's serial port.")
+# One string (a CMake list would put ';' into the control file), lines under 80 columns.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/debian/description CPACK_PACKAGE_DESCRIPTION)
+string(STRIP "${CPACK_PACKAGE_DESCRIPTION}" CPACK_PACKAGE_DESCRIPTION)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_RELEASE 1)
 set(CPACK_DEBIAN_PACKAGE_SECTION electronics)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
-set(CPACK_DEBIAN_PACKAGE_HOMEPAGE ${PROJECT_HOMEPAGE_URL})
-# Named, so the package says what it needs even where shlibdeps resolves less; shlibdeps
-# adds the exact versions and the C++ runtime.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libqt6core6 (>= 6.4), libqt6gui6 (>= 6.4), libqt6widgets6 (>= 6.4), libqt6charts6 (>= 6.4), libqt6serialport6 (>= 6.4), libqt6svg6 (>= 6.4)")
+# The libraries come from shlibdeps (exact versions, each once); named here is only what the
+# program loads at run time without linking it: the X11 and Wayland platform plugins (the
+# SVG icon plugins come with libqt6svg6, which shlibdeps finds).
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "qt6-qpa-plugins")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS avrdude)
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${CMAKE_CURRENT_SOURCE_DIR}/postinst)

@@ -6,6 +6,7 @@
 #include "common/testmain.h"
 #include "link/portdiscovery.h"
 
+#include <QDateTime>
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
@@ -25,8 +26,8 @@ QString readFile(const QString &path)
 
 const QString kRulesPath = QStringLiteral(SPOONBOT_SOURCE_DIR "/packaging/70-spoonbot.rules");
 const QString kGermanTsPath = QStringLiteral(SPOONBOT_SOURCE_DIR "/resources/translations/spoonbot_de.ts");
-const QString kDesktopPath = QStringLiteral(SPOONBOT_SOURCE_DIR "/packaging/invalid.example.spoonbot.desktop");
-const QString kMetainfoPath = QStringLiteral(SPOONBOT_BINARY_DIR "/packaging/invalid.example.spoonbot.metainfo.xml");
+const QString kDesktopPath = QStringLiteral(SPOONBOT_SOURCE_DIR "/packaging/spoonbot.desktop");
+const QString kMetainfoPath = QStringLiteral(SPOONBOT_BINARY_DIR "/packaging/" SPOONBOT_APP_ID ".metainfo.xml");
 
 struct UsbMatch
 {
@@ -134,11 +135,33 @@ private slots:
     {
         const QString xml = readFile(kMetainfoPath);
         const QString id = xmlElement(xml, QStringLiteral("<id>([^<]+)</id>"));
-        QCOMPARE(id + QStringLiteral(".desktop"), QFileInfo(kDesktopPath).fileName());
+        // The id the GUI gives Wayland (setDesktopFileName) and the desktop file's installed name.
+        QCOMPARE(id, QStringLiteral(SPOONBOT_APP_ID));
+        QVERIFY2(!id.contains(QLatin1String("invalid")) && !id.contains(QLatin1String("example")), qPrintable(id));
+        QCOMPARE(id.count(QLatin1Char('.')), 2);
         QCOMPARE(xmlElement(xml, QStringLiteral("<launchable type=\"desktop-id\">([^<]+)</launchable>")),
-                 QFileInfo(kDesktopPath).fileName());
+                 id + QStringLiteral(".desktop"));
         QCOMPARE(xmlElement(xml, QStringLiteral("<release version=\"([^\"]+)\"")), QStringLiteral(SPOONBOT_VERSION));
         QVERIFY(!xml.contains(QLatin1Char('@'))); // every @VAR@ was configured
+    }
+
+    void projectIsLicensedGpl3OrLater()
+    {
+        QCOMPARE(xmlElement(readFile(kMetainfoPath), QStringLiteral("<project_license>([^<]+)</project_license>")),
+                 QStringLiteral("GPL-3.0-or-later"));
+        QVERIFY(readFile(QStringLiteral(SPOONBOT_SOURCE_DIR "/LICENSE")).contains(QLatin1String("Version 3, 29 June 2007")));
+        const QString copyright = readFile(QStringLiteral(SPOONBOT_SOURCE_DIR "/packaging/debian/copyright"));
+        QVERIFY(copyright.startsWith(QLatin1String("Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/")));
+        QVERIFY(copyright.contains(QLatin1String("License: GPL-3.0+\n")));
+        // The changelog's newest entry is the version being built.
+        const QString changelog = readFile(QStringLiteral(SPOONBOT_SOURCE_DIR "/packaging/debian/changelog"));
+        QVERIFY2(changelog.startsWith(QStringLiteral("spoonbot (" SPOONBOT_VERSION "-1) ")), qPrintable(changelog.left(40)));
+        // ...released on the day the AppStream entry gives.
+        const QString trailer = xmlElement(changelog, QStringLiteral("\n -- [^\n]*>  ([^\n]+)"));
+        const QDate released = QDateTime::fromString(trailer, Qt::RFC2822Date).date();
+        QVERIFY2(released.isValid(), qPrintable(trailer));
+        QCOMPARE(released.toString(Qt::ISODate),
+                 xmlElement(readFile(kMetainfoPath), QStringLiteral("<release version=\"[^\"]+\" date=\"([^\"]+)\"")));
     }
 
     void germanCatalogueIsCompleteAndKeepsThePlaceholders()

@@ -1,0 +1,27 @@
+# With a screenshot address given, the AppStream entry lists every README screenshot under
+# it and still validates.
+#   cmake -DSOURCE_DIR=… -DAPP_ID=… -DWORK_DIR=… -DAPPSTREAMCLI=… -P metainfo_screenshots.cmake
+set(PROJECT_SOURCE_DIR ${SOURCE_DIR})
+set(PROJECT_VERSION 0.0.0)
+set(SPOONBOT_RELEASE_DATE 2026-01-01)
+set(SPOONBOT_APP_ID ${APP_ID})
+include(${SOURCE_DIR}/packaging/metainfoscreenshots.cmake)
+set(base https://screenshots.test/spoonbot)
+spoonbot_metainfo_screenshots(${base} SPOONBOT_METAINFO_SCREENSHOTS)
+set(xml ${WORK_DIR}/${APP_ID}.metainfo.xml)
+configure_file(${SOURCE_DIR}/packaging/spoonbot.metainfo.xml.in ${xml} @ONLY)
+
+file(READ ${xml} text)
+string(REGEX MATCHALL "<image>${base}/[0-9]-[a-z0-9-]+\\.png</image>" images "${text}")
+list(LENGTH images count)
+if(NOT count EQUAL 5)
+    message(FATAL_ERROR "expected the 5 README screenshots, found ${count}: ${images}")
+endif()
+string(FIND "${text}" "<screenshot type=\"default\">" first)
+if(first EQUAL -1)
+    message(FATAL_ERROR "no default screenshot")
+endif()
+execute_process(COMMAND ${APPSTREAMCLI} validate --no-net ${xml} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "appstreamcli validate --no-net failed (${rc}) with screenshots")
+endif()
