@@ -4,6 +4,7 @@ add_library(spoonbot_core INTERFACE)
 add_library(spoonbot::core ALIAS spoonbot_core)
 
 add_subdirectory(common)
+add_subdirectory(storage)
 add_subdirectory(robot)
 add_subdirectory(kinematics)
 add_subdirectory(trajectory)

@@ -13,6 +13,7 @@ const char *errorCodeName(ErrorCode code)
     case ErrorCode::Infeasible: return "infeasible";
     case ErrorCode::ConfigInvalid: return "config_invalid";
     case ErrorCode::Io: return "io";
+    case ErrorCode::DiskFull: return "disk_full";
     }
     return "unknown";
 }

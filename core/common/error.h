@@ -18,6 +18,7 @@ enum class ErrorCode {
     Infeasible,        //!< the request cannot be met (order vs. boundary conditions...)
     ConfigInvalid,     //!< a robot configuration field is bad
     Io,                //!< a file could not be read or written
+    DiskFull,          //!< a file could not be written: no space left, or the file-size limit
 };
 
 //! Stable lowercase name of a code, e.g. "joint_limit" (used in JSON and logs). Not called

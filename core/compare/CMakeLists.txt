@@ -12,6 +12,6 @@ add_library(spoonbot_compare STATIC
     trackingsummary.cpp trackingsummary.h
 )
 add_library(spoonbot::compare ALIAS spoonbot_compare)
-target_link_libraries(spoonbot_compare PUBLIC spoonbot_common spoonbot_trajectory spoonbot_cycle Qt6::Core)
+target_link_libraries(spoonbot_compare PUBLIC spoonbot_common spoonbot_storage spoonbot_trajectory spoonbot_cycle Qt6::Core)
 spoonbot_set_warnings(spoonbot_compare)
 target_link_libraries(spoonbot_core INTERFACE spoonbot_compare)

@@ -1,9 +1,10 @@
 #include "compare/curveexport.h"
 
+#include "storage/atomicfile.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <cmath>
 
@@ -102,12 +103,14 @@ QByteArray curvesToJson(const std::vector<ComparisonCurve> &curves)
     return QJsonDocument(QJsonObject{{"schema", "spoonbot.compare/1"}, {"curves", array}}).toJson();
 }
 
-Status writeFileAtomically(const QString &path, const QByteArray &bytes)
+Status saveCurvesCsv(const std::vector<ComparisonCurve> &curves, const QString &path)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
-        return Error{ErrorCode::Io, (path + QStringLiteral(": cannot write: ") + file.errorString()).toStdString()};
-    return Done{};
+    return writeFileAtomically(path, curvesToCsv(curves), QStringLiteral("the curve export"));
+}
+
+Status saveCurvesJson(const std::vector<ComparisonCurve> &curves, const QString &path)
+{
+    return writeFileAtomically(path, curvesToJson(curves), QStringLiteral("the curve export"));
 }
 
 } // namespace spoonbot

@@ -1,6 +1,6 @@
 #pragma once
 // Writes the compared curves' samples (the ones charted) for other tools: CSV in wide form
-// (one row per curve and instant) and JSON with the metrics. Atomic (QSaveFile).
+// (one row per curve and instant) and JSON with the metrics. Atomic (writeFileAtomically).
 
 #include "common/error.h"
 #include "compare/comparisoncurve.h"
@@ -17,7 +17,8 @@ QByteArray curvesToCsv(const std::vector<ComparisonCurve> &curves);
 //! {"schema": "spoonbot.compare/1", "curves": [{label, duration_s, error?, metrics, samples}]}.
 QByteArray curvesToJson(const std::vector<ComparisonCurve> &curves);
 
-//! Writes `bytes` atomically; Io naming the path and the reason on failure.
-Status writeFileAtomically(const QString &path, const QByteArray &bytes);
+//! curvesToCsv() / curvesToJson() written atomically; DiskFull or Io, old file kept, on failure.
+Status saveCurvesCsv(const std::vector<ComparisonCurve> &curves, const QString &path);
+Status saveCurvesJson(const std::vector<ComparisonCurve> &curves, const QString &path);
 
 } // namespace spoonbot

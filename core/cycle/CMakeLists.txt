@@ -19,6 +19,6 @@ add_library(spoonbot_cycle STATIC
 )
 add_library(spoonbot::cycle ALIAS spoonbot_cycle)
 target_link_libraries(spoonbot_cycle PUBLIC spoonbot_common spoonbot_trajectory spoonbot_kinematics)
-target_link_libraries(spoonbot_cycle PUBLIC Qt6::Core) # posesfile.cpp only
+target_link_libraries(spoonbot_cycle PUBLIC spoonbot_storage Qt6::Core) # posesfile.cpp only
 spoonbot_set_warnings(spoonbot_cycle)
 target_link_libraries(spoonbot_core INTERFACE spoonbot_cycle)

@@ -1,10 +1,11 @@
 #include "cycle/posesfile.h"
 
+#include "storage/atomicfile.h"
+
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <cmath>
 #include <tuple>
@@ -210,6 +211,7 @@ QByteArray posesFileToJson(const PosesFile &file)
 
 Result<PosesFile> loadPosesFile(const QString &path)
 {
+    removeStaleSaveFiles(path);
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
         return Error{ErrorCode::Io, (path + QStringLiteral(": cannot read: ") + f.errorString()).toStdString()};
@@ -225,10 +227,7 @@ Result<PosesFile> loadPosesFile(const QString &path)
 
 Status savePosesFile(const PosesFile &file, const QString &path)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(posesFileToJson(file)) < 0 || !f.commit())
-        return Error{ErrorCode::Io, (path + QStringLiteral(": cannot write: ") + f.errorString()).toStdString()};
-    return Done{};
+    return writeFileAtomically(path, posesFileToJson(file), QStringLiteral("the poses file"));
 }
 
 } // namespace spoonbot

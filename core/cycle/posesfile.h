@@ -37,9 +37,10 @@ struct PosesFile
 Result<PosesFile> parsePosesFile(const QByteArray &json);
 //! Indented JSON in the same schema; parsePosesFile() gives it back.
 QByteArray posesFileToJson(const PosesFile &file);
-//! Io if unreadable, else as parsePosesFile with "<path>: " before the message.
+//! Io if unreadable, else as parsePosesFile with "<path>: " before the message. Removes
+//! the temps a killed save left.
 Result<PosesFile> loadPosesFile(const QString &path);
-//! Written atomically (QSaveFile).
+//! Written atomically (writeFileAtomically): DiskFull or Io, old file kept, on failure.
 Status savePosesFile(const PosesFile &file, const QString &path);
 
 } // namespace spoonbot

@@ -11,6 +11,6 @@ add_library(spoonbot_robot STATIC
     ${spoonbot_robot_resources}
 )
 add_library(spoonbot::robot ALIAS spoonbot_robot)
-target_link_libraries(spoonbot_robot PUBLIC spoonbot_common Qt6::Core)
+target_link_libraries(spoonbot_robot PUBLIC spoonbot_common spoonbot_storage Qt6::Core)
 spoonbot_set_warnings(spoonbot_robot)
 target_link_libraries(spoonbot_core INTERFACE spoonbot_robot)

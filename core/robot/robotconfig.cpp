@@ -2,8 +2,9 @@
 
 #include "robot/robotvalidation.h"
 
+#include "storage/atomicfile.h"
+
 #include <QFile>
-#include <QSaveFile>
 #include <QtGlobal>
 
 // The resource lives in a static library: register it explicitly (outside any namespace).
@@ -35,6 +36,8 @@ RobotModel defaultRobotModel()
 
 Result<RobotModel> loadRobotModel(const QString &path)
 {
+    if (!path.startsWith(QLatin1Char(':')))
+        removeStaleSaveFiles(path);
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return ioError(path, "cannot read", file.errorString());
@@ -59,19 +62,7 @@ Status saveRobotModel(const RobotModel &model, const QString &path)
 {
     if (auto s = validateRobotModel(model); !s)
         return s;
-    const QByteArray json = robotModelToJson(model);
-    QSaveFile file(path);
-    // Unbuffered: with Qt's write buffer a short write at flush time (disk full, file-size
-    // limit) is lost and commit() renames a truncated file over the old one (Qt 6.4).
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
-        return ioError(path, "cannot write", file.errorString());
-    if (file.write(json) != json.size()) {
-        file.cancelWriting();
-        return ioError(path, "cannot write", file.errorString());
-    }
-    if (!file.commit())
-        return ioError(path, "cannot write", file.errorString());
-    return Done{};
+    return writeFileAtomically(path, robotModelToJson(model), QStringLiteral("the robot file"));
 }
 
 } // namespace spoonbot

@@ -19,10 +19,10 @@ inline constexpr qint64 kMaxRobotFileBytes = 1024 * 1024;
 RobotModel defaultRobotModel();
 
 //! Reads, parses and validates a robot file (a path or a ":/" resource). Io if unreadable,
-//! ConfigInvalid with "<path>: <field> ..." if bad.
+//! ConfigInvalid with "<path>: <field> ..." if bad. Removes temps a killed save left.
 Result<RobotModel> loadRobotModel(const QString &path);
 
-//! Validates, then writes atomically (QSaveFile): on any failure the old file is untouched.
+//! Validates, then writes atomically (writeFileAtomically): on any failure the old file is untouched.
 Status saveRobotModel(const RobotModel &model, const QString &path);
 
 } // namespace spoonbot

@@ -1,10 +1,10 @@
 #include "session/profilestore.h"
 
 #include "session/profilejson.h"
+#include "storage/atomicfile.h"
 
 #include <QDir>
 #include <QFile>
-#include <QSaveFile>
 #include <QStandardPaths>
 #include <QUrl>
 
@@ -28,6 +28,7 @@ ProfileStore::ProfileStore(QString directory, QObject *parent)
                       ? QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/profiles")
                       : std::move(directory))
 {
+    removeStaleSaveFiles(m_directory, QStringLiteral("*") + kSuffix);
 }
 
 QString ProfileStore::pathOf(const QString &name) const
@@ -78,12 +79,9 @@ Status ProfileStore::save(const UserProfile &profile)
     }
     if (!QDir().mkpath(m_directory))
         return ioError(tr("%1: cannot create the profile folder").arg(m_directory));
-    QSaveFile file(pathOf(profile.name));
-    if (!file.open(QIODevice::WriteOnly))
-        return ioError(tr("%1: cannot write: %2").arg(file.fileName(), file.errorString()));
-    file.write(userProfileToJson(profile));
-    if (!file.commit())
-        return ioError(tr("%1: cannot write: %2").arg(file.fileName(), file.errorString()));
+    const QString what = QStringLiteral("profile '%1'").arg(profile.name);
+    if (Status s = writeFileAtomically(pathOf(profile.name), userProfileToJson(profile), what); !s)
+        return s;
     emit profilesChanged();
     return Done{};
 }

@@ -1,7 +1,8 @@
 #pragma once
 // User profiles, one JSON file each (profilejson.h) in a directory — by default
-// <AppDataLocation>/profiles. Writes are atomic (QSaveFile). A file that does not parse is
-// reported and kept: save() refuses to replace it; only an explicit remove() deletes it.
+// <AppDataLocation>/profiles. Writes are atomic (writeFileAtomically); opening the store removes
+// the temps a killed save left. A file that does not parse is reported and kept: save()
+// refuses to replace it; only an explicit remove() deletes it.
 
 #include "common/error.h"
 #include "session/userprofile.h"
@@ -30,8 +31,8 @@ public:
 
     //! Io if unreadable, ConfigInvalid naming the file and the field if it does not parse.
     Result<UserProfile> load(const QString &name) const;
-    //! Writes atomically under profile.name. Refuses (Io, file kept) to replace a file that
-    //! does not parse.
+    //! Writes atomically under profile.name: DiskFull or Io, old file kept, on failure. Refuses
+    //! (Io, file kept) to replace a file that does not parse.
     Status save(const UserProfile &profile);
     //! A new, untaught profile; InvalidArgument if the name is empty or taken.
     Result<UserProfile> create(const QString &name);

@@ -162,12 +162,12 @@ void EngineeringScreen::requestExecution()
 
 Status EngineeringScreen::exportCsv(const QString &path) const
 {
-    return writeFileAtomically(path, curvesToCsv(m_comparison->curves()));
+    return saveCurvesCsv(m_comparison->curves(), path);
 }
 
 Status EngineeringScreen::exportJson(const QString &path) const
 {
-    return writeFileAtomically(path, curvesToJson(m_comparison->curves()));
+    return saveCurvesJson(m_comparison->curves(), path);
 }
 
 Status EngineeringScreen::exportChartsPng(const QString &path)

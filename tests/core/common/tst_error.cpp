@@ -22,6 +22,7 @@ private slots:
         QTest::newRow("infeasible") << int(ErrorCode::Infeasible) << "infeasible";
         QTest::newRow("config") << int(ErrorCode::ConfigInvalid) << "config_invalid";
         QTest::newRow("io") << int(ErrorCode::Io) << "io";
+        QTest::newRow("disk_full") << int(ErrorCode::DiskFull) << "disk_full";
     }
 
     void codeNames()

@@ -1,4 +1,4 @@
-// The built-in arm, loading, saving and the last-good store.
+// The built-in arm, loading, saving and the last-good store (failed saves: tst_safesaves).
 
 #include "common/testmain.h"
 #include "robot/robotconfig.h"
@@ -9,10 +9,6 @@
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest/QtTest>
-
-#include <csignal>
-#include <sys/resource.h>
-#include <unistd.h>
 
 Q_DECLARE_METATYPE(spoonbot::JointVector)
 
@@ -155,46 +151,6 @@ private slots:
         const Status s = saveRobotModel(bad, dir.filePath("bad.json"));
         QCOMPARE(codeOf(s.error()), QString("config_invalid"));
         QVERIFY(!QFile::exists(dir.filePath("bad.json")));
-    }
-
-    void failedSaveKeepsTheOldFile()
-    {
-        // Root ignores directory permissions, so force the write itself to fail: a file-size
-        // limit smaller than the JSON makes write() fail with EFBIG (SIGXFSZ ignored).
-        QTemporaryDir dir;
-        const QString path = dir.filePath("robot.json");
-        QVERIFY(saveRobotModel(defaultRobotModel(), path).ok());
-        const QByteArray before = readAll(path);
-
-        rlimit old{};
-        QCOMPARE(getrlimit(RLIMIT_FSIZE, &old), 0);
-        const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
-        rlimit tiny = old;
-        tiny.rlim_cur = 64;
-        QCOMPARE(setrlimit(RLIMIT_FSIZE, &tiny), 0);
-        const Status s = saveRobotModel(oddModel(), path);
-        setrlimit(RLIMIT_FSIZE, &old);
-        std::signal(SIGXFSZ, oldHandler);
-
-        QCOMPARE(codeOf(s.error()), QString("io"));
-        QVERIFY2(s.error().message.find("robot.json") != std::string::npos, s.error().message.c_str());
-        QCOMPARE(readAll(path), before);
-        QCOMPARE(QDir(dir.path()).entryList(QDir::Files), QStringList{"robot.json"});
-    }
-
-    void saveIntoReadOnlyDirectoryFailsAndKeepsTheOldFile()
-    {
-        if (geteuid() == 0)
-            QSKIP("root writes into read-only directories; failedSaveKeepsTheOldFile covers this");
-        QTemporaryDir dir;
-        const QString path = dir.filePath("robot.json");
-        QVERIFY(saveRobotModel(defaultRobotModel(), path).ok());
-        const QByteArray before = readAll(path);
-        QVERIFY(QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::ExeOwner));
-        const Status s = saveRobotModel(oddModel(), path);
-        QFile::setPermissions(dir.path(), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
-        QCOMPARE(codeOf(s.error()), QString("io"));
-        QCOMPARE(readAll(path), before);
     }
 
     void loadReportsAMissingFileAsIo()
