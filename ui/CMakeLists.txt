@@ -3,6 +3,7 @@
 set(spoonbot_ui_shell_sources
     escapestop.cpp escapestop.h
     mainwindow.cpp mainwindow.h
+    savefailure.cpp savefailure.h
     stopbar.cpp stopbar.h
     caregiver/caregiverscreen.cpp caregiver/caregiverscreen.h
     caregiver/switchinput.cpp caregiver/switchinput.h

@@ -5,6 +5,7 @@
 #include "escapestop.h"
 #include "kinematics/fksolverdh.h"
 #include "link/portdiscovery.h"
+#include "savefailure.h"
 #include "settings/settingsscreen.h"
 #include "stopbar.h"
 #include "teach/teachscreen.h"
@@ -83,7 +84,7 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
             [this] { m_armView->setPose(m_context.session().livePoseDeg()); });
     connect(m_caregiver, &CaregiverScreen::profileEdited, this, [this](const session::UserProfile &p) {
         if (Status saved = m_context.profiles().save(p); !saved)
-            m_stopBar->setProfileText(tr("%1 (not saved: %2)").arg(p.name, QString::fromStdString(saved.error().message)));
+            m_stopBar->setProfileText(tr("%1 (not saved: %2)").arg(p.name, plainSaveReason(saved.error())));
     });
     connect(m_engineering, &EngineeringScreen::executeRequested, this, [this](const ExecutablePlan &plan) {
         if (m_context.session().state() == SessionState::Ready && m_context.link().execute(plan))

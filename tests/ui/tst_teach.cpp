@@ -18,6 +18,10 @@
 #include <QTabWidget>
 #include <QTemporaryDir>
 
+#include <csignal>
+
+#include <sys/resource.h>
+
 using namespace spoonbot;
 
 namespace {
@@ -48,6 +52,26 @@ bool jogTo(test::GuiBench &bench, const JointVector &targetDeg)
                    && maxDistanceDeg(bench.robot->actualDeg(), targetDeg) < 0.05;
         },
         kMoveBudgetMs);
+}
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+//! Clicks `button` while files may grow to 64 bytes only: every profile save finds the disk full.
+void clickOnAFullDisk(QPushButton *button)
+{
+    rlimit old{};
+    QCOMPARE(getrlimit(RLIMIT_FSIZE, &old), 0);
+    const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit tiny = old;
+    tiny.rlim_cur = 64;
+    QCOMPARE(setrlimit(RLIMIT_FSIZE, &tiny), 0);
+    QTest::mouseClick(button, Qt::LeftButton);
+    setrlimit(RLIMIT_FSIZE, &old);
+    std::signal(SIGXFSZ, oldHandler);
 }
 
 } // namespace
@@ -106,6 +130,41 @@ private slots:
         QTest::mouseClick(screen->bowlButton(1), Qt::LeftButton);
         QVERIFY(screen->feedButton()->isEnabled());
         QCOMPARE(screen->reasonLabel()->text(), QStringLiteral("Ready. Press Feed for bowl 2."));
+    }
+
+    void saveOnAFullDiskTellsTheCaregiverAndKeepsThePoses_data()
+    {
+        QTest::addColumn<QString>("slot");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("home") << "home" << "The home pose was not saved: the disk is full. The previous poses are kept.";
+        QTest::newRow("bowl") << "bowl" << "The bowl 1 pose was not saved: the disk is full. The previous poses are kept.";
+    }
+
+    void saveOnAFullDiskTellsTheCaregiverAndKeepsThePoses()
+    {
+        QFETCH(QString, slot);
+        QFETCH(QString, message);
+        QTemporaryDir dir;
+        test::GuiBench bench(dir.path());
+        session::UserProfile before = test::taughtProfile(QStringLiteral("Dora"));
+        before.bowls[0].aboveDeg.reset();
+        QVERIFY(bench.context.profiles().save(before).ok());
+        QVERIFY(bench.showWindow());
+        QVERIFY(bench.connect());
+        TeachScreen *teach = bench.window->teach();
+        bench.window->showScreen(teach);
+        const QString path = bench.context.profiles().pathOf(QStringLiteral("Dora"));
+        const QByteArray onDisk = readAll(path);
+
+        QVERIFY(jogTo(bench, *test::taughtProfile().bowls[0].aboveDeg));
+        clickOnAFullDisk(slot == QLatin1String("home") ? teach->saveHomeButton() : teach->saveBowlButton());
+        QCOMPARE(teach->messageLabel()->text(), message);
+        QCOMPARE(readAll(path), onDisk);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("Dora.json")});
+        const std::optional<session::UserProfile> &shown = bench.context.session().profile();
+        QVERIFY(shown.has_value());
+        QVERIFY(maxDistanceDeg(*shown->homeDeg, *before.homeDeg) < 1e-9);
+        QVERIFY(!shown->bowlTaught(0));
     }
 };
 

@@ -1,6 +1,7 @@
 #include "teach/teachscreen.h"
 
 #include "kinematics/fksolverdh.h"
+#include "savefailure.h"
 #include "session/teachmath.h"
 #include "teach/jogpanel.h"
 #include "teach/profilebar.h"
@@ -165,11 +166,14 @@ bool TeachScreen::savePose(Slot slot)
         break;
     }
     }
-    Status valid = session::validateProfile(m_context.config().model(), candidate);
-    if (valid)
-        valid = m_context.profiles().save(candidate);
-    if (!valid) {
+    if (Status valid = session::validateProfile(m_context.config().model(), candidate); !valid) {
         say(tr("Not saved as %1: %2").arg(what, QString::fromStdString(valid.error().message)), true);
+        return false;
+    }
+    if (Status saved = m_context.profiles().save(candidate); !saved) {
+        // The session keeps the profile as it is on disk.
+        say(tr("The %1 pose was not saved: %2. The previous poses are kept.").arg(what, plainSaveReason(saved.error())),
+            true);
         return false;
     }
     m_context.session().setProfile(candidate);
