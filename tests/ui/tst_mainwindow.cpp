@@ -5,7 +5,9 @@
 // its measured telemetry against the plan.
 
 #include "caregiver/caregiverscreen.h"
+#include "common/filesizelimit.h"
 #include "common/testmain.h"
+#include "core/session/sessionposes.h"
 #include "engineering/engineeringscreen.h"
 #include "engineering/measuredview.h"
 #include "guibench.h"
@@ -314,6 +316,34 @@ private slots:
         QFile file(path);
         QVERIFY(file.open(QIODevice::ReadOnly));
         QCOMPARE(file.readAll(), corrupt);
+    }
+
+    void caregiverEditOnAFullDiskSaysNotSaved()
+    {
+        QTemporaryDir dir;
+        test::GuiBench bench(dir.path());
+        QVERIFY(bench.context.profiles().save(test::taughtProfile(QStringLiteral("Dora"))).ok());
+        QVERIFY(bench.showWindow());
+        bench.window->showScreen(bench.window->caregiver());
+        const QString path = bench.context.profiles().pathOf(QStringLiteral("Dora"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QByteArray onDisk = file.readAll();
+        file.close();
+
+        QComboBox *speed = nullptr;
+        for (QComboBox *combo : bench.window->caregiver()->findChildren<QComboBox *>())
+            speed = combo->accessibleName() == QLatin1String("Speed") ? combo : speed;
+        QVERIFY(speed);
+        speed->setFocus();
+        {
+            const test::FileSizeLimit fullDisk(64); // a profile file is ~2 KiB
+            QVERIFY(fullDisk.active());
+            QTest::keyClick(speed, Qt::Key_Down);
+        }
+        QCOMPARE(bench.window->stopBar()->profileText(), QStringLiteral("Dora (not saved: the disk is full)"));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QCOMPARE(file.readAll(), onDisk);
     }
 };
 

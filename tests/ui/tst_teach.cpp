@@ -3,6 +3,7 @@
 // fresh window on the same folder reads the profile back and can feed from it.
 
 #include "caregiver/caregiverscreen.h"
+#include "common/filesizelimit.h"
 #include "common/testmain.h"
 #include "core/session/sessionposes.h"
 #include "guibench.h"
@@ -17,10 +18,6 @@
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTemporaryDir>
-
-#include <csignal>
-
-#include <sys/resource.h>
 
 using namespace spoonbot;
 
@@ -58,20 +55,6 @@ QByteArray readAll(const QString &path)
 {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
-
-//! Clicks `button` while files may grow to 64 bytes only: every profile save finds the disk full.
-void clickOnAFullDisk(QPushButton *button)
-{
-    rlimit old{};
-    QCOMPARE(getrlimit(RLIMIT_FSIZE, &old), 0);
-    const auto oldHandler = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit tiny = old;
-    tiny.rlim_cur = 64;
-    QCOMPARE(setrlimit(RLIMIT_FSIZE, &tiny), 0);
-    QTest::mouseClick(button, Qt::LeftButton);
-    setrlimit(RLIMIT_FSIZE, &old);
-    std::signal(SIGXFSZ, oldHandler);
 }
 
 } // namespace
@@ -157,7 +140,12 @@ private slots:
         const QByteArray onDisk = readAll(path);
 
         QVERIFY(jogTo(bench, *test::taughtProfile().bowls[0].aboveDeg));
-        clickOnAFullDisk(slot == QLatin1String("home") ? teach->saveHomeButton() : teach->saveBowlButton());
+        {
+            const test::FileSizeLimit fullDisk(64); // a profile file is ~2 KiB
+            QVERIFY(fullDisk.active());
+            QTest::mouseClick(slot == QLatin1String("home") ? teach->saveHomeButton() : teach->saveBowlButton(),
+                              Qt::LeftButton);
+        }
         QCOMPARE(teach->messageLabel()->text(), message);
         QCOMPARE(readAll(path), onDisk);
         QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("Dora.json")});
