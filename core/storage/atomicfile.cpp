@@ -4,9 +4,9 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 #include <QSaveFile>
+#include <QtGlobal> // qt_error_string
 
 #include <cerrno>
-#include <cstring>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -24,7 +24,7 @@ Error saveError(ErrorCode code, const QString &what, const QString &path, const 
 Error osSaveError(int osError, const QString &what, const QString &path)
 {
     const bool full = osError == ENOSPC || osError == EFBIG || osError == EDQUOT;
-    return saveError(full ? ErrorCode::DiskFull : ErrorCode::Io, what, path, QString::fromLocal8Bit(std::strerror(osError)));
+    return saveError(full ? ErrorCode::DiskFull : ErrorCode::Io, what, path, qt_error_string(osError));
 }
 
 //! Writes all of `bytes` to `fd`: 0, or the errno of the write that failed.
@@ -74,10 +74,11 @@ Status writeFileAtomically(const QString &path, const QByteArray &bytes, const Q
 {
     removeStaleSaveFiles(path);
     QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered))
+    if (!file.open(QIODevice::WriteOnly))
         return saveError(ErrorCode::Io, what, path, file.errorString());
-    // Our own write(2) loop and fsync on the temp file: QSaveFile::commit() loses a failed
-    // buffered flush and ignores a failed sync, then renames a truncated file (Qt 6.4).
+    // Our own write(2) loop and fsync on the temp file, not QSaveFile::write(): commit()
+    // loses a failed buffered flush and ignores a failed sync, then renames a truncated
+    // file over the old one (Qt 6.4).
     int osError = writeAll(file.handle(), bytes);
     if (osError == 0 && ::fsync(file.handle()) != 0)
         osError = errno;
@@ -88,8 +89,8 @@ Status writeFileAtomically(const QString &path, const QByteArray &bytes, const Q
     if (!file.commit())
         return saveError(ErrorCode::Io, what, path, file.errorString());
     if (const int dirError = syncDirectoryOf(path); dirError != 0) {
-        return saveError(ErrorCode::Io, what, path,
-                         QStringLiteral("written, but not yet safe from a power cut: ") + QString::fromLocal8Bit(std::strerror(dirError)));
+        const QString reason = QStringLiteral("the folder did not confirm the new file (%1)").arg(qt_error_string(dirError));
+        return saveError(ErrorCode::Io, what, path, reason);
     }
     return Done{};
 }

@@ -2,10 +2,13 @@
 // test may not impose on itself (a file-size limit, another user, a SIGKILL at any moment).
 //   safesavehelper <saver> <dir> full-disk   files limited to 1 KiB, SIGXFSZ ignored; saves variant 1
 //   safesavehelper <saver> <dir> read-only   as the user 'nobody' when root; saves variant 1
-//   safesavehelper <saver> <dir> loop        prints "ready", then saves variants 0, 1, 0, ... until killed
+//   safesavehelper <saver> <dir> loop        prints "ready", then saves the variant not on disk,
+//                                            the other, ... until killed: every save changes the file
 // Exit status: 0 saved, 1 a save failed (its error on stdout), 2 bad arguments, 3 setup failed.
 
 #include "savers.h"
+
+#include <QFile>
 
 #include <csignal>
 #include <cstdio>
@@ -65,7 +68,9 @@ int main(int argc, char **argv)
         return 2;
     std::printf("ready\n");
     std::fflush(stdout);
-    for (int variant = 0;; variant = 1 - variant) {
+    QFile onDisk(test::in(dir, saver->fileName));
+    const bool zeroOnDisk = onDisk.open(QIODevice::ReadOnly) && onDisk.readAll() == saver->bytes(0);
+    for (int variant = zeroOnDisk ? 1 : 0;; variant = 1 - variant) {
         if (const int failed = saveOnce(*saver, dir, variant))
             return failed;
     }

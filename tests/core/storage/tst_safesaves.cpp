@@ -150,20 +150,22 @@ private slots:
         const QString path = test::in(dir.path(), s.fileName);
         const QByteArray contents[2] = {s.bytes(0), s.bytes(1)};
 
-        // Kill anywhere within about three saves after the helper starts its loop.
+        // Kill anywhere within about two saves after the helper starts its loop.
         QElapsedTimer timer;
         timer.start();
-        constexpr int kTimedSaves = 10;
+        constexpr int kTimedSaves = 4;
         for (int i = 0; i < kTimedSaves; ++i)
             QVERIFY(s.save(dir.path(), i % 2).ok());
         const auto saveUs = std::chrono::microseconds(timer.nsecsElapsed() / 1000 / kTimedSaves);
         std::mt19937 random(test::propertySeed());
-        std::uniform_int_distribution<std::int64_t> delayUs(0, 3 * saveUs.count());
+        std::uniform_int_distribution<std::int64_t> delayUs(0, 2 * saveUs.count());
 
         // --cases is the number of kills of the whole table (200 by default), shared by the savers.
         const int kills = test::propertyCases() / static_cast<int>(test::savers().size());
         int endedAs[2] = {0, 0};
+        int changed = 0; // kills after an odd number of completed saves
         int tempsLeft = 0;
+        QByteArray before = readAll(path);
         for (int trial = 0; trial < kills; ++trial) {
             QProcess helper;
             helper.start(QStringLiteral(SAFESAVE_HELPER), {s.name, dir.path(), QStringLiteral("loop")});
@@ -177,13 +179,15 @@ private slots:
             QVERIFY2(now == contents[0] || now == contents[1],
                      qPrintable(QStringLiteral("trial %1: %2 bytes").arg(trial).arg(now.size())));
             ++endedAs[now == contents[0] ? 0 : 1];
+            changed += now != before;
             tempsLeft += filesIn(dir.path()).size() - 1;
             QVERIFY2(s.reopen(dir.path()).ok(), qPrintable(QStringLiteral("trial %1").arg(trial)));
             QCOMPARE(filesIn(dir.path()), QStringList{s.fileName});
+            before = readAll(path); // the curve export's reopen is a save
         }
-        qInfo("%s: %d kills, one save %lld us, ended as variant 0: %d, variant 1: %d, temps left: %d",
-              qPrintable(s.name), kills, static_cast<long long>(saveUs.count()), endedAs[0],
-              endedAs[1], tempsLeft);
+        qInfo("%s: %d kills, one save %lld us, ended as variant 0: %d, variant 1: %d, changed: %d, temps left: %d",
+              qPrintable(s.name), kills, static_cast<long long>(saveUs.count()), endedAs[0], endedAs[1], changed,
+              tempsLeft);
     }
 };
 
