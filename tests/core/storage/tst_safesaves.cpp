@@ -62,20 +62,12 @@ class TestSafeSaves : public QObject
     Q_OBJECT
 
 private slots:
-    void variantsDifferAndExceedTheLimit_data() { addSaverRows(); }
-    void variantsDifferAndExceedTheLimit()
-    {
-        QFETCH(QString, saver);
-        const test::Saver &s = *test::saverNamed(saver);
-        QVERIFY(s.bytes(0) != s.bytes(1));
-        QVERIFY2(s.bytes(1).size() > kFileSizeLimitBytes, qPrintable(QString::number(s.bytes(1).size())));
-    }
-
     void fullDiskReportsAndKeepsTheOldFile_data() { addSaverRows(); }
     void fullDiskReportsAndKeepsTheOldFile()
     {
         QFETCH(QString, saver);
         const test::Saver &s = *test::saverNamed(saver);
+        QVERIFY2(s.bytes(1).size() > kFileSizeLimitBytes, qPrintable(QString::number(s.bytes(1).size())));
         QTemporaryDir dir;
         QVERIFY(s.save(dir.path(), 0).ok());
 
@@ -149,6 +141,7 @@ private slots:
         QTemporaryDir dir;
         const QString path = test::in(dir.path(), s.fileName);
         const QByteArray contents[2] = {s.bytes(0), s.bytes(1)};
+        QVERIFY(contents[0] != contents[1]);
 
         // Kill anywhere within about two saves after the helper starts its loop.
         QElapsedTimer timer;
