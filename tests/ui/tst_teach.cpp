@@ -3,6 +3,7 @@
 // fresh window on the same folder reads the profile back and can feed from it.
 
 #include "caregiver/caregiverscreen.h"
+#include "common/filesizelimit.h"
 #include "common/testmain.h"
 #include "core/session/sessionposes.h"
 #include "guibench.h"
@@ -48,6 +49,12 @@ bool jogTo(test::GuiBench &bench, const JointVector &targetDeg)
                    && maxDistanceDeg(bench.robot->actualDeg(), targetDeg) < 0.05;
         },
         kMoveBudgetMs);
+}
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
 } // namespace
@@ -106,6 +113,46 @@ private slots:
         QTest::mouseClick(screen->bowlButton(1), Qt::LeftButton);
         QVERIFY(screen->feedButton()->isEnabled());
         QCOMPARE(screen->reasonLabel()->text(), QStringLiteral("Ready. Press Feed for bowl 2."));
+    }
+
+    void saveOnAFullDiskTellsTheCaregiverAndKeepsThePoses_data()
+    {
+        QTest::addColumn<QString>("slot");
+        QTest::addColumn<QString>("message");
+        QTest::newRow("home") << "home" << "The home pose was not saved: the disk is full. The previous poses are kept.";
+        QTest::newRow("bowl") << "bowl" << "The bowl 1 pose was not saved: the disk is full. The previous poses are kept.";
+    }
+
+    void saveOnAFullDiskTellsTheCaregiverAndKeepsThePoses()
+    {
+        QFETCH(QString, slot);
+        QFETCH(QString, message);
+        QTemporaryDir dir;
+        test::GuiBench bench(dir.path());
+        session::UserProfile before = test::taughtProfile(QStringLiteral("Dora"));
+        before.bowls[0].aboveDeg.reset();
+        QVERIFY(bench.context.profiles().save(before).ok());
+        QVERIFY(bench.showWindow());
+        QVERIFY(bench.connect());
+        TeachScreen *teach = bench.window->teach();
+        bench.window->showScreen(teach);
+        const QString path = bench.context.profiles().pathOf(QStringLiteral("Dora"));
+        const QByteArray onDisk = readAll(path);
+
+        QVERIFY(jogTo(bench, *test::taughtProfile().bowls[0].aboveDeg));
+        {
+            const test::FileSizeLimit fullDisk(64); // a profile file is ~2 KiB
+            QVERIFY(fullDisk.active());
+            QTest::mouseClick(slot == QLatin1String("home") ? teach->saveHomeButton() : teach->saveBowlButton(),
+                              Qt::LeftButton);
+        }
+        QCOMPARE(teach->messageLabel()->text(), message);
+        QCOMPARE(readAll(path), onDisk);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden), QStringList{QStringLiteral("Dora.json")});
+        const std::optional<session::UserProfile> &shown = bench.context.session().profile();
+        QVERIFY(shown.has_value());
+        QVERIFY(maxDistanceDeg(*shown->homeDeg, *before.homeDeg) < 1e-9);
+        QVERIFY(!shown->bowlTaught(0));
     }
 };
 
