@@ -3,6 +3,8 @@
 set(spoonbot_ui_shell_sources
     escapestop.cpp escapestop.h
     mainwindow.cpp mainwindow.h
+    messageline.cpp messageline.h
+    plainwords.cpp plainwords.h
     stopbar.cpp stopbar.h
     caregiver/caregiverscreen.cpp caregiver/caregiverscreen.h
     caregiver/switchinput.cpp caregiver/switchinput.h

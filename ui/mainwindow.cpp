@@ -5,6 +5,7 @@
 #include "escapestop.h"
 #include "kinematics/fksolverdh.h"
 #include "link/portdiscovery.h"
+#include "plainwords.h"
 #include "settings/settingsscreen.h"
 #include "stopbar.h"
 #include "teach/teachscreen.h"
@@ -14,6 +15,8 @@
 #include <QTabBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
+
+#include <utility>
 
 namespace spoonbot {
 
@@ -86,8 +89,29 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
             m_stopBar->setProfileText(tr("%1 (not saved: %2)").arg(p.name, QString::fromStdString(saved.error().message)));
     });
     connect(m_engineering, &EngineeringScreen::executeRequested, this, [this](const ExecutablePlan &plan) {
-        if (m_context.session().state() == SessionState::Ready && m_context.link().execute(plan))
+        session::FeedingSession &session = m_context.session();
+        const Status result = session.state() == SessionState::Ready
+                                  ? m_context.link().execute(plan)
+                                  : Status(Error{ErrorCode::Infeasible, session.feedBlockedReason(0).toStdString()});
+        if (result)
             m_context.recorder().recordNextPlan();
+        m_engineering->showRunResult(result);
+    });
+    connect(m_engineering, &EngineeringScreen::moveToStartRequested, this, [this](const JointVector &startDeg) {
+        const Status result = m_context.session().moveTo(startDeg);
+        m_engineeringMove = result.ok();
+        m_engineering->showMoveToStartResult(result);
+    });
+    connect(&s, &session::FeedingSession::moveFinished, this, [this] {
+        if (std::exchange(m_engineeringMove, false))
+            m_engineering->showAtStart();
+    });
+    connect(&context.link(), &link::RobotLink::errorOccurred, this, [this](const link::LinkError &error) {
+        if (!endsConnection(error.kind))
+            return;
+        m_connectionError = plainLinkError(error, m_context.link().info().portName);
+        m_stopBar->setConnectionDetails(error.message);
+        showConnection();
     });
     connect(&context.recorder(), &session::TelemetryRecorder::recorded, m_engineering, &EngineeringScreen::setMeasured);
     connect(&context.config(), &RobotConfigStore::modelChanged, this,
@@ -109,8 +133,16 @@ void MainWindow::showScreen(QWidget *screen)
 void MainWindow::showConnection()
 {
     const link::LinkInfo &info = m_context.link().info();
-    switch (m_context.link().state()) {
-    case link::LinkState::Disconnected: m_stopBar->setConnectionText(tr("Not connected")); break;
+    const link::LinkState state = m_context.link().state();
+    if (state != link::LinkState::Disconnected) {
+        m_connectionError.clear();
+        m_stopBar->setConnectionDetails({});
+    }
+    switch (state) {
+    case link::LinkState::Disconnected:
+        m_stopBar->setConnectionText(m_connectionError.isEmpty() ? tr("Not connected")
+                                                                 : tr("Not connected. %1").arg(m_connectionError));
+        break;
     case link::LinkState::Connecting: m_stopBar->setConnectionText(tr("Connecting…")); break;
     default:
         m_stopBar->setConnectionText(tr("%1 — firmware %2").arg(info.displayName, info.firmwareVersion));
@@ -126,7 +158,9 @@ void MainWindow::showState()
     StatusSeverity severity = StatusSeverity::Normal;
     switch (state) {
     case SessionState::Moving:
-        text = tr("Moving — %1").arg(session::displayName(s.phase()));
+        // Teach and engineering moves have no caregiver phase: then the state alone.
+        if (s.phase() != session::CaregiverPhase::None && s.phase() != session::CaregiverPhase::Done)
+            text = tr("Moving — %1").arg(session::displayName(s.phase()));
         severity = StatusSeverity::Busy;
         break;
     case SessionState::Paused:

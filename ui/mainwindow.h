@@ -50,6 +50,8 @@ private:
     ArmView3D *m_armView = nullptr;
     SettingsScreen *m_settings = nullptr;
     EscapeStop *m_escape = nullptr;
+    QString m_connectionError;     //!< why the last connection failed or ended, in plain words
+    bool m_engineeringMove = false; //!< the running teach move is the engineering screen's Move to start
 };
 
 } // namespace spoonbot

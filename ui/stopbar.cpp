@@ -13,10 +13,12 @@ namespace {
 constexpr int kStopHeightPx = 84;
 constexpr int kStopWidthPx = 220;
 
-QLabel *statusLabel(const QString &accessibleName, QWidget *parent)
+//! A line whose text changes: no fixed accessible name, so a screen reader reads the text
+//! itself (and QLabel announces each change); `what` is said after it as the description.
+QLabel *statusLabel(const QString &what, QWidget *parent)
 {
     auto *label = new QLabel(parent);
-    label->setAccessibleName(accessibleName);
+    label->setAccessibleDescription(what);
     label->setTextInteractionFlags(Qt::TextSelectableByMouse);
     QFont font = label->font();
     font.setPointSizeF(font.pointSizeF() * 1.25);
@@ -65,6 +67,7 @@ StopBar::StopBar(QWidget *parent)
     m_state = statusLabel(tr("Robot state"), this);
     m_profile = statusLabel(tr("User profile"), this);
     m_state->setWordWrap(true);
+    m_connection->setWordWrap(true);
 
     auto *status = new QGridLayout;
     status->addWidget(new QLabel(tr("Robot:"), this), 0, 0);
@@ -87,6 +90,8 @@ StopBar::StopBar(QWidget *parent)
 
 void StopBar::setConnectionText(const QString &text) { m_connection->setText(text); }
 
+void StopBar::setConnectionDetails(const QString &details) { m_connection->setToolTip(details); }
+
 void StopBar::setStateText(const QString &text, StatusSeverity severity)
 {
     m_state->setText(text);
@@ -98,6 +103,8 @@ void StopBar::setProfileText(const QString &text) { m_profile->setText(text); }
 void StopBar::setLatched(bool latched) { m_clear->setVisible(latched); }
 
 QString StopBar::stateText() const { return m_state->text(); }
+
+QString StopBar::connectionText() const { return m_connection->text(); }
 
 QString StopBar::profileText() const { return m_profile->text(); }
 

@@ -22,6 +22,8 @@ public:
 
     //! e.g. "Simulated robot — firmware 1.0.0" or "Not connected".
     void setConnectionText(const QString &text);
+    //! The exact technical reason behind the connection text (its tooltip); empty for none.
+    void setConnectionDetails(const QString &details);
     //! e.g. "Moving — to mouth", "Stopped — press Clear stop", "Fault: ...".
     void setStateText(const QString &text, StatusSeverity severity);
     //! The current user profile's name.
@@ -32,6 +34,8 @@ public:
     QPushButton *stopButton() const { return m_stop; }
     QPushButton *clearButton() const { return m_clear; }
     QString stateText() const;
+    QString connectionText() const;
+    QLabel *stateLabel() const { return m_state; }
     QString profileText() const;
 
 signals:

@@ -1,5 +1,7 @@
 #include "caregiver/caregiverscreen.h"
 
+#include "plainwords.h"
+
 #include <QButtonGroup>
 #include <QComboBox>
 #include <QEvent>
@@ -77,7 +79,7 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     feedRow->addWidget(m_done, 1);
 
     m_reason = new QLabel(this);
-    m_reason->setAccessibleName(tr("Why Feed is not available"));
+    m_reason->setAccessibleDescription(tr("Why Feed is not available")); // the text is read, not a fixed name
     m_reason->setWordWrap(true);
     m_reason->setFont(scaled(font(), 1.6));
 
@@ -180,7 +182,8 @@ void CaregiverScreen::step(int delta)
 void CaregiverScreen::feed()
 {
     const Status s = m_session.feed(m_bowl);
-    m_lastError = s ? QString() : QString::fromStdString(s.error().message);
+    m_lastError = s ? QString() : plainMoveError(s.error(), tr("Teach the poses again on the Teach screen."));
+    m_reason->setToolTip(s ? QString() : QString::fromStdString(s.error().message));
     refresh();
 }
 

@@ -67,6 +67,8 @@ EngineeringScreen::EngineeringScreen(const RobotModel &model, QWidget *parent) :
 
 EngineeringScreen::~EngineeringScreen() = default;
 
+QString EngineeringScreen::statusText() const { return m_status->text(); }
+
 QWidget *EngineeringScreen::buildActions()
 {
     auto *bar = new QWidget(this);
@@ -74,11 +76,22 @@ QWidget *EngineeringScreen::buildActions()
     row->setContentsMargins(0, 0, 0, 0);
     m_runCurve = new QComboBox(bar);
     m_runCurve->setAccessibleName(tr("Curve to run on the robot"));
+    auto *curveLabel = new QLabel(tr("Curve to run:"), bar);
+    curveLabel->setBuddy(m_runCurve);
     m_run = new QPushButton(tr("Run on robot"), bar);
     m_run->setAccessibleName(tr("Run the chosen curve on the robot"));
+    m_moveToStart = new QPushButton(tr("Move to start"), bar);
+    m_moveToStart->setAccessibleName(tr("Move the arm gently to where the chosen curve starts"));
+    m_moveToStart->setVisible(false);
+    row->addWidget(curveLabel);
     row->addWidget(m_runCurve);
     row->addWidget(m_run);
+    row->addWidget(m_moveToStart);
     connect(m_run, &QPushButton::clicked, this, &EngineeringScreen::requestExecution);
+    connect(m_moveToStart, &QPushButton::clicked, this, [this] {
+        if (const JointPlan *plan = chosenPlan())
+            emit moveToStartRequested(plan->at(0.0).q);
+    });
     const struct
     {
         QString text;
@@ -96,10 +109,18 @@ QWidget *EngineeringScreen::buildActions()
         row->addWidget(button);
         connect(button, &QPushButton::clicked, this, [this, e] { exportWithDialog(e.filter, e.write); });
     }
-    m_status = new QLabel(bar);
-    m_status->setAccessibleName(tr("Engineering status"));
-    row->addWidget(m_status, 1);
-    return bar;
+    row->addStretch(1);
+    // The status has a line of its own and wraps: a long message must not widen the screen.
+    m_status = new QLabel(this);
+    m_status->setWordWrap(true);
+    m_status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    m_status->setAccessibleDescription(tr("Engineering status"));
+    auto *actions = new QWidget(this);
+    auto *lines = new QVBoxLayout(actions);
+    lines->setContentsMargins(0, 0, 0, 0);
+    lines->addWidget(bar);
+    lines->addWidget(m_status);
+    return actions;
 }
 
 void EngineeringScreen::showCurves()
@@ -143,21 +164,56 @@ void EngineeringScreen::applyTableVIIPreset()
     m_comparison->replanNow();
 }
 
-void EngineeringScreen::requestExecution()
+const JointPlan *EngineeringScreen::chosenPlan() const
 {
     for (const ComparisonCurve &curve : m_comparison->curves()) {
-        if (!curve.ok() || curve.label != m_runCurve->currentText())
-            continue;
-        m_executedPlan = curve.plan;
-        const JointPlan plan = curve.plan;
-        ExecutablePlan executable;
-        executable.durationS = plan.durationS();
-        executable.at = [plan](double tS) { return plan.at(tS); };
-        executable.phaseAt = [plan](double tS) { return plan.phaseAt(tS); };
-        emit executeRequested(executable);
-        m_status->setText(tr("Asked the robot to run %1 (%2 s).").arg(curve.label).arg(plan.durationS(), 0, 'f', 2));
-        return;
+        if (curve.ok() && curve.label == m_runCurve->currentText())
+            return &curve.plan;
     }
+    return nullptr;
+}
+
+void EngineeringScreen::requestExecution()
+{
+    const JointPlan *chosen = chosenPlan();
+    if (!chosen)
+        return;
+    m_executedPlan = *chosen;
+    const JointPlan plan = *chosen;
+    ExecutablePlan executable;
+    executable.durationS = plan.durationS();
+    executable.at = [plan](double tS) { return plan.at(tS); };
+    executable.phaseAt = [plan](double tS) { return plan.phaseAt(tS); };
+    m_status->setText(tr("Asked the robot to run %1 (%2 s).").arg(m_runCurve->currentText()).arg(plan.durationS(), 0, 'f', 2));
+    emit executeRequested(executable);
+}
+
+void EngineeringScreen::showRunResult(const Status &result)
+{
+    // The link's one check that a move can fix: the plan starts away from where the arm is.
+    const bool offStart = !result && result.error().code == ErrorCode::Infeasible && result.error().joint >= 0;
+    m_moveToStart->setVisible(offStart);
+    if (result)
+        return;
+    const QString why = QString::fromStdString(result.error().message);
+    m_status->setToolTip(why);
+    m_status->setText(offStart ? tr("The robot refused the curve: the arm is not where it starts (joint %1). "
+                                    "Press Move to start, then Run on robot. (%2)")
+                                     .arg(result.error().joint + 1)
+                                     .arg(why)
+                               : tr("The robot refused the curve: %1").arg(why));
+}
+
+void EngineeringScreen::showMoveToStartResult(const Status &result)
+{
+    m_status->setText(result ? tr("Moving the arm gently to the start of %1…").arg(m_runCurve->currentText())
+                             : tr("The arm cannot move to the start: %1").arg(QString::fromStdString(result.error().message)));
+}
+
+void EngineeringScreen::showAtStart()
+{
+    m_moveToStart->setVisible(false);
+    m_status->setText(tr("The arm is at the start of %1. Press Run on robot.").arg(m_runCurve->currentText()));
 }
 
 Status EngineeringScreen::exportCsv(const QString &path) const

@@ -44,6 +44,8 @@ public:
     const MetricsTable &metricsTable() const { return *m_metrics; }
     const MeasuredView &measuredView() const { return *m_measured; }
     CompareInputsPanel &inputs() { return *m_inputs; }
+    //! The line that says what the screen did last (planned, ran, refused, exported).
+    QString statusText() const;
 
     //! The charted samples of every curve as CSV / JSON (curveexport.h); Io on failure.
     Status exportCsv(const QString &path) const;
@@ -57,17 +59,28 @@ public slots:
     void setSavedPoses(const QMap<QString, JointVector> &posesDeg);
     //! Telemetry recorded while the last requested plan ran; shown against that plan.
     void setMeasured(const QVector<spoonbot::MeasuredSample> &samples);
+    //! What became of the last executeRequested(): ok, or why the robot refused it (the link's
+    //! or the session's error); a plan that does not start where the arm is offers Move to start.
+    void showRunResult(const spoonbot::Status &result);
+    //! What became of the last moveToStartRequested(): refused, or the arm is on its way.
+    void showMoveToStartResult(const spoonbot::Status &result);
+    //! The arm reached the start of the chosen curve: Run can follow.
+    void showAtStart();
     //! The paper's Table VII move: joint 5, -101 deg -> 0.5 deg in 6 s, parabolic, cubic, septic, nonic.
     void applyTableVIIPreset();
 
 signals:
     //! The user asked to run the selected curve's plan on the robot.
     void executeRequested(const spoonbot::ExecutablePlan &plan);
+    //! The user asked to move the arm gently to the first pose of the chosen curve [deg].
+    void moveToStartRequested(const spoonbot::JointVector &startDeg);
 
 private:
     QWidget *buildActions();
     void showCurves();
     void requestExecution();
+    //! The plan of the curve chosen to run, if it planned.
+    const JointPlan *chosenPlan() const;
     void exportWithDialog(const QString &filter, const std::function<Status(const QString &)> &write);
     void report(const Status &status, const QString &done);
 
@@ -79,6 +92,7 @@ private:
     QTabWidget *m_tabs = nullptr;
     QComboBox *m_runCurve = nullptr;
     QPushButton *m_run = nullptr;
+    QPushButton *m_moveToStart = nullptr;
     QLabel *m_status = nullptr;
     std::optional<JointPlan> m_executedPlan; //!< what the last executeRequested() carried
 };

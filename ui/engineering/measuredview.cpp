@@ -11,6 +11,14 @@
 
 namespace spoonbot {
 
+namespace {
+
+const QColor kPlannedColour(0x15, 0x65, 0xc0);  // blue
+const QColor kSetpointColour(0xe6, 0x51, 0x00); // orange
+const QColor kMeasuredColour(0x2e, 0x7d, 0x32); // green
+
+} // namespace
+
 MeasuredView::MeasuredView(QWidget *parent) : QWidget(parent)
 {
     auto *layout = new QVBoxLayout(this);
@@ -41,10 +49,13 @@ void MeasuredView::setData(const JointPlan &plan, const QVector<MeasuredSample> 
 
     double yMin = 0.0, yMax = 0.0, tMax = plan.durationS();
     bool any = false;
-    const auto add = [&](const QString &name, const QList<QPointF> &points, Qt::PenStyle style) {
+    // Each kind of curve has its own colour and dash (a pen set by hand is not themed, so
+    // without a colour every curve would be black); later joints are lighter shades.
+    int shownIndex = 0;
+    const auto add = [&](const QString &name, const QList<QPointF> &points, const QColor &colour, Qt::PenStyle style) {
         auto *series = new QLineSeries;
         series->setName(name);
-        QPen pen = series->pen();
+        QPen pen(colour.lighter(100 + 30 * shownIndex));
         pen.setStyle(style);
         pen.setWidthF(2.0);
         series->setPen(pen);
@@ -69,10 +80,11 @@ void MeasuredView::setData(const JointPlan &plan, const QVector<MeasuredSample> 
             if (s.actualDeg)
                 actual.append(QPointF(s.tS, (*s.actualDeg)[j]));
         }
-        add(tr("J%1 planned").arg(j + 1), planned, Qt::SolidLine);
-        add(tr("J%1 setpoint").arg(j + 1), setpoint, Qt::DashLine);
+        add(tr("J%1 planned").arg(j + 1), planned, kPlannedColour, Qt::SolidLine);
+        add(tr("J%1 setpoint").arg(j + 1), setpoint, kSetpointColour, Qt::DashLine);
         if (!actual.isEmpty())
-            add(tr("J%1 measured").arg(j + 1), actual, Qt::DotLine);
+            add(tr("J%1 measured").arg(j + 1), actual, kMeasuredColour, Qt::DotLine);
+        ++shownIndex;
     }
     const double pad = std::max(1.0, 0.05 * (yMax - yMin));
     timeAxis->setRange(0.0, std::max(tMax, 1e-3));

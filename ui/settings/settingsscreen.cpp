@@ -1,6 +1,8 @@
 #include "settings/settingsscreen.h"
 
 #include "link/portdiscovery.h"
+#include "messageline.h"
+#include "plainwords.h"
 #include "robot/robotconfig.h"
 #include "settings/modeltable.h"
 
@@ -10,6 +12,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
 #include <QStandardPaths>
@@ -21,9 +24,7 @@ SettingsScreen::SettingsScreen(session::AppContext &context, QWidget *parent)
     : QWidget(parent)
     , m_context(context)
 {
-    m_message = new QLabel(this);
-    m_message->setAccessibleName(tr("Settings message"));
-    m_message->setWordWrap(true);
+    m_message = new MessageLine(tr("Settings message"), this);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(buildConnection());
     layout->addWidget(buildRobot());
@@ -31,6 +32,8 @@ SettingsScreen::SettingsScreen(session::AppContext &context, QWidget *parent)
     layout->addStretch(1);
     connect(&context.config(), &RobotConfigStore::modelChanged, this, [this] { fillTable(m_context.config().model()); });
 }
+
+QLabel *SettingsScreen::messageLabel() const { return m_message->textLabel(); }
 
 QString SettingsScreen::robotFilePath()
 {
@@ -49,6 +52,7 @@ QWidget *SettingsScreen::buildConnection()
     m_port->setAccessibleName(tr("Robot port"));
     m_port->setEditable(true); // a pty or device path can be typed
     m_port->setMinimumWidth(320);
+    m_port->lineEdit()->setAccessibleName(tr("Robot port")); // the typed path is a field of its own
     auto *rescanButton = new QPushButton(tr("Look again"), box);
     rescanButton->setAccessibleName(tr("Look for robots again"));
     auto *connectButton = new QPushButton(tr("Connect"), box);
@@ -70,14 +74,14 @@ QWidget *SettingsScreen::buildConnection()
     connect(m_flashButton, &QPushButton::clicked, this, &SettingsScreen::flashChosen);
     connect(&m_flasher, &link::FirmwareFlasher::finished, this, [this](const Status &status) {
         m_flashButton->setEnabled(true);
-        m_message->setText(status ? tr("Firmware written. Press Connect.")
-                                  : QString::fromStdString(status.error().message));
+        if (status)
+            m_message->say(tr("Firmware written. Press Connect."));
+        else
+            m_message->say(tr("The firmware was not written. See Details."), true,
+                           QString::fromStdString(status.error().message));
     });
-    // A board without (or with older) spoonbot firmware: point at the button that fixes it.
-    connect(&m_context.link(), &link::RobotLink::errorOccurred, this, [this](const link::LinkError &error) {
-        if (error.kind == link::LinkErrorKind::NoFirmware || error.kind == link::LinkErrorKind::VersionMismatch)
-            m_message->setText(tr("%1 Press Flash firmware to install the spoonbot firmware.").arg(error.message));
-    });
+    connect(&m_context.link(), &link::RobotLink::errorOccurred, this, &SettingsScreen::showLinkError);
+    connect(&m_context.link(), &link::RobotLink::stateChanged, this, &SettingsScreen::showLinkState);
     rescan();
     return box;
 }
@@ -134,12 +138,12 @@ void SettingsScreen::flashChosen()
 {
     const QString port = chosenPort();
     if (port == QLatin1String(link::kSimulatedPortName)) {
-        m_message->setText(tr("The simulated robot needs no firmware: choose the Arduino's port."));
+        m_message->say(tr("The simulated robot needs no firmware: choose the Arduino's port."));
         return;
     }
     m_context.link().disconnectFrom(); // avrdude needs the port to itself
     m_flashButton->setEnabled(false);
-    m_message->setText(tr("Writing the firmware to %1…").arg(port));
+    m_message->say(tr("Writing the firmware to %1…").arg(port));
     m_flasher.start(link::FlashRequest{port, link::FirmwareFlasher::shippedFirmwarePath()});
 }
 
@@ -147,8 +151,29 @@ void SettingsScreen::connectChosen()
 {
     const QString port = chosenPort();
     QSettings().setValue(QLatin1String(kPortSettingKey), port);
+    m_message->clear(); // the link's state and errors say what follows
     m_context.connectTo(port);
-    m_message->setText(tr("Connecting to %1…").arg(m_port->currentText()));
+}
+
+void SettingsScreen::showLinkState(link::LinkState state)
+{
+    const link::LinkInfo &info = m_context.link().info();
+    if (state == link::LinkState::Connecting)
+        m_message->say(tr("Connecting to %1…").arg(info.displayName));
+    else if (state == link::LinkState::Ready && m_connecting)
+        m_message->say(tr("Connected to %1, firmware %2.").arg(info.displayName, info.firmwareVersion));
+    m_connecting = state == link::LinkState::Connecting;
+}
+
+void SettingsScreen::showLinkError(const link::LinkError &error)
+{
+    if (!endsConnection(error.kind))
+        return;
+    QString text = plainLinkError(error, m_context.link().info().portName);
+    // A board without (or with older) spoonbot firmware: point at the button that fixes it.
+    if (error.kind == link::LinkErrorKind::NoFirmware || error.kind == link::LinkErrorKind::VersionMismatch)
+        text += tr(" Press Flash firmware to install the spoonbot firmware.");
+    m_message->say(text, true, error.message);
 }
 
 void SettingsScreen::fillTable(const RobotModel &model)
@@ -162,7 +187,7 @@ bool SettingsScreen::applyTable()
     RobotModel model = m_context.config().model();
     for (const ModelTable *table : {m_dhTable, m_table}) {
         if (const QString problem = table->readInto(model); !problem.isEmpty()) {
-            m_message->setText(tr("Not applied: %1").arg(problem));
+            m_message->say(tr("Not applied: %1").arg(problem), true);
             return false;
         }
     }
@@ -171,8 +196,10 @@ bool SettingsScreen::applyTable()
         QDir().mkpath(QFileInfo(robotFilePath()).absolutePath());
         s = m_context.config().save(robotFilePath());
     }
-    m_message->setText(s ? tr("Applied and saved to %1. Reconnect the robot to send it.").arg(robotFilePath())
-                         : tr("Not applied: %1").arg(QString::fromStdString(s.error().message)));
+    if (s)
+        m_message->say(tr("Applied and saved to %1. Reconnect the robot to send it.").arg(robotFilePath()));
+    else
+        m_message->say(tr("Not applied: %1").arg(QString::fromStdString(s.error().message)), true);
     return s.ok();
 }
 
@@ -180,7 +207,7 @@ void SettingsScreen::restoreDefaults()
 {
     m_context.config().setModel(defaultRobotModel());
     QFile::remove(robotFilePath());
-    m_message->setText(tr("The built-in robot configuration is in use again."));
+    m_message->say(tr("The built-in robot configuration is in use again."));
 }
 
 } // namespace spoonbot

@@ -14,6 +14,7 @@ class QPushButton;
 
 namespace spoonbot {
 
+class MessageLine;
 class ModelTable;
 
 //! QSettings key of the chosen port name.
@@ -36,7 +37,8 @@ public:
     ModelTable *jointTable() const { return m_table; }
     //! a [mm], alpha [deg], d [mm], theta offset [deg], one row per joint.
     ModelTable *dhTable() const { return m_dhTable; }
-    QLabel *messageLabel() const { return m_message; }
+    QLabel *messageLabel() const;
+    MessageLine *messageLine() const { return m_message; }
     QPushButton *flashButton() const { return m_flashButton; }
     //! Validates both tables as a robot model; applies and saves it, or says what is wrong.
     bool applyTable();
@@ -52,14 +54,17 @@ private:
     //! Writes the shipped firmware to the chosen board with avrdude (the port is freed first).
     void flashChosen();
     void fillTable(const RobotModel &model);
+    void showLinkState(link::LinkState state);
+    void showLinkError(const link::LinkError &error);
 
     session::AppContext &m_context;
     QComboBox *m_port = nullptr;
     ModelTable *m_dhTable = nullptr;
     ModelTable *m_table = nullptr;
-    QLabel *m_message = nullptr;
+    MessageLine *m_message = nullptr;
     QPushButton *m_flashButton = nullptr;
     link::FirmwareFlasher m_flasher;
+    bool m_connecting = false; //!< the link was Connecting: its next Ready is the connection made
 };
 
 } // namespace spoonbot

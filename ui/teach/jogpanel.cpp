@@ -1,5 +1,7 @@
 #include "teach/jogpanel.h"
 
+#include "plainwords.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QGridLayout>
@@ -128,7 +130,11 @@ void JogPanel::jog(session::JogDirection direction)
 {
     Result<JointVector> target = session::jogSpoon(m_model, m_pose, direction, m_step->currentData().toDouble());
     if (!target) {
-        emit jogRefused(tr("Cannot move the spoon there: %1").arg(QString::fromStdString(target.error().message)));
+        // At full stretch Up or Down brings the spoon back within reach.
+        const bool stretched = target.error().code == ErrorCode::OutOfReach && direction == session::JogDirection::Away;
+        emit jogRefused(plainMoveError(target.error(), stretched ? tr("Try Up or Down first.")
+                                                                 : tr("Try another direction or a smaller step.")),
+                        QString::fromStdString(target.error().message));
         return;
     }
     setPose(*target);

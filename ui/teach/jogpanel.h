@@ -35,8 +35,8 @@ public:
 
 signals:
     void targetChanged(const spoonbot::JointVector &targetDeg);
-    //! A task-space jog could not be solved; the message says why.
-    void jogRefused(const QString &message);
+    //! A task-space jog could not be solved: why in plain words, and the solver's exact message.
+    void jogRefused(const QString &message, const QString &details);
 
 private:
     void setJoint(int joint, double deg);

@@ -1,6 +1,8 @@
 #include "teach/teachscreen.h"
 
 #include "kinematics/fksolverdh.h"
+#include "messageline.h"
+#include "plainwords.h"
 #include "session/teachmath.h"
 #include "teach/jogpanel.h"
 #include "teach/profilebar.h"
@@ -41,9 +43,7 @@ TeachScreen::TeachScreen(session::AppContext &context, QWidget *parent)
     m_jog = new JogPanel(model, this);
     m_view = new ArmView3D(model, this);
     m_view->setMinimumSize(360, 220);
-    m_message = new QLabel(this);
-    m_message->setAccessibleName(tr("Teach message"));
-    m_message->setWordWrap(true);
+    m_message = new MessageLine(tr("Teach message"), this);
 
     m_profiles = new ProfileBar(context, this);
 
@@ -66,10 +66,15 @@ TeachScreen::TeachScreen(session::AppContext &context, QWidget *parent)
 
     session::FeedingSession &s = context.session();
     connect(m_jog, &JogPanel::targetChanged, this, [this](const JointVector &target) {
+        // A move that starts answers the last message: it is no longer news.
         if (Status st = m_context.session().moveTo(target); !st)
-            say(tr("The arm cannot move now: %1").arg(QString::fromStdString(st.error().message)), true);
+            refused(tr("The arm cannot move now."), st.error());
+        else
+            m_message->clear();
     });
-    connect(m_jog, &JogPanel::jogRefused, this, [this](const QString &text) { say(text, true); });
+    connect(m_jog, &JogPanel::jogRefused, this, [this](const QString &text, const QString &details) {
+        say(text, true, details);
+    });
     connect(&s, &session::FeedingSession::stateChanged, this, [this](SessionState state) {
         if (state == SessionState::Ready)
             m_jog->setPose(m_context.session().holdingDeg());
@@ -81,13 +86,15 @@ TeachScreen::TeachScreen(session::AppContext &context, QWidget *parent)
         m_jog->setModel(m_context.config().model());
         m_view->setModel(m_context.config().model());
     });
-    connect(m_profiles, &ProfileBar::message, this, &TeachScreen::say);
+    connect(m_profiles, &ProfileBar::message, this, [this](const QString &text, bool problem) { say(text, problem); });
     m_profiles->reload();
 }
 
 void TeachScreen::chooseProfile(const QString &name) { m_profiles->choose(name); }
 
 QComboBox *TeachScreen::profileCombo() const { return m_profiles->combo(); }
+
+QLabel *TeachScreen::messageLabel() const { return m_message->textLabel(); }
 
 QWidget *TeachScreen::buildSaveBox()
 {
@@ -169,7 +176,8 @@ bool TeachScreen::savePose(Slot slot)
     if (valid)
         valid = m_context.profiles().save(candidate);
     if (!valid) {
-        say(tr("Not saved as %1: %2").arg(what, QString::fromStdString(valid.error().message)), true);
+        say(tr("Not saved as %1: the pose does not work for feeding. See Details.").arg(what), true,
+            QString::fromStdString(valid.error().message));
         return false;
     }
     m_context.session().setProfile(candidate);
@@ -185,7 +193,9 @@ void TeachScreen::moveTo(const std::optional<JointVector> &poseDeg, const QStrin
     }
     m_jog->setPose(*poseDeg);
     if (Status s = m_context.session().moveTo(*poseDeg); !s)
-        say(tr("Cannot move to %1: %2").arg(name, QString::fromStdString(s.error().message)), true);
+        refused(tr("Cannot move to %1.").arg(name), s.error());
+    else
+        m_message->clear();
 }
 
 void TeachScreen::showMarkers()
@@ -205,10 +215,18 @@ void TeachScreen::showMarkers()
     m_view->setMarkers(bowls, mouth);
 }
 
-void TeachScreen::say(const QString &text, bool problem)
+void TeachScreen::say(const QString &text, bool problem, const QString &details)
 {
-    m_message->setText(text);
-    m_message->setStyleSheet(problem ? QStringLiteral("color: #b71c1c; font-weight: bold;") : QString());
+    m_message->say(text, problem, details);
+}
+
+void TeachScreen::refused(const QString &what, const Error &error)
+{
+    const QString details = QString::fromStdString(error.message);
+    if (m_context.session().state() != SessionState::Ready)
+        say(tr("%1 %2").arg(what, details), true); // the session's reason is plain words already
+    else
+        say(tr("%1 %2").arg(what, plainMoveError(error)), true, details);
 }
 
 } // namespace spoonbot

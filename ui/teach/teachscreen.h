@@ -17,6 +17,7 @@ namespace spoonbot {
 
 class ArmView3D;
 class JogPanel;
+class MessageLine;
 class ProfileBar;
 
 class TeachScreen : public QWidget
@@ -31,7 +32,8 @@ public:
 
     JogPanel *jogPanel() const { return m_jog; }
     QComboBox *profileCombo() const;
-    QLabel *messageLabel() const { return m_message; }
+    QLabel *messageLabel() const;
+    MessageLine *messageLine() const { return m_message; }
     ArmView3D *armView() const { return m_view; }
     QPushButton *saveHomeButton() const { return m_saveHome; }
     QPushButton *saveBowlButton() const { return m_saveBowl; }
@@ -48,7 +50,9 @@ private:
     QWidget *buildMoveBox();
     void moveTo(const std::optional<JointVector> &poseDeg, const QString &name);
     void showMarkers();
-    void say(const QString &text, bool problem = false);
+    void say(const QString &text, bool problem = false, const QString &details = {});
+    //! Says why the session refused a move: its own words while the arm is busy, else plain words.
+    void refused(const QString &what, const Error &error);
 
     session::AppContext &m_context;
     ProfileBar *m_profiles = nullptr;
@@ -60,7 +64,7 @@ private:
     QPushButton *m_saveHome = nullptr;
     QPushButton *m_saveBowl = nullptr;
     QPushButton *m_saveMouth = nullptr;
-    QLabel *m_message = nullptr;
+    MessageLine *m_message = nullptr;
 };
 
 } // namespace spoonbot
