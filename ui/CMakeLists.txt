@@ -4,6 +4,7 @@ set(spoonbot_ui_shell_sources
     escapestop.cpp escapestop.h
     mainwindow.cpp mainwindow.h
     stopbar.cpp stopbar.h
+    stopguard.cpp stopguard.h
     caregiver/caregiverscreen.cpp caregiver/caregiverscreen.h
     caregiver/switchinput.cpp caregiver/switchinput.h
     teach/jogpanel.cpp teach/jogpanel.h

@@ -1,5 +1,7 @@
 #include "stopbar.h"
 
+#include "stopguard.h"
+
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -78,10 +80,14 @@ StopBar::StopBar(QWidget *parent)
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(6, 4, 6, 4);
     layout->addWidget(m_stop);
-    layout->addWidget(m_clear);
     layout->addLayout(status, 1);
+    // At the far end: a second press on STOP must never land on it.
+    layout->addWidget(m_clear);
 
-    connect(m_stop, &QPushButton::clicked, this, &StopBar::stopClicked);
+    // On press, not on release: sliding off STOP must not cancel it.
+    connect(m_stop, &QPushButton::pressed, this, &StopBar::stopClicked);
+    m_guard = new StopGuard(m_stop, this);
+    connect(m_guard, &StopGuard::stopRequested, this, &StopBar::stopClicked);
     connect(m_clear, &QPushButton::clicked, this, &StopBar::clearClicked);
 }
 

@@ -2,6 +2,8 @@
 // The bar at the top of every screen: a large red STOP, the "clear stop" that a latched stop
 // needs, and the status a caregiver must always see: connection, robot state, user profile.
 // A thin widget: the main window tells it what to show and listens to its two buttons.
+// STOP acts on press, also while a dialog or popup is open (stopguard.h); Clear stop sits
+// at the other end of the bar.
 
 #include <QWidget>
 
@@ -12,6 +14,8 @@ namespace spoonbot {
 
 //! How serious the robot state line is; colours the line.
 enum class StatusSeverity { Normal, Busy, Warning, Fault };
+
+class StopGuard;
 
 class StopBar : public QWidget
 {
@@ -31,6 +35,7 @@ public:
 
     QPushButton *stopButton() const { return m_stop; }
     QPushButton *clearButton() const { return m_clear; }
+    StopGuard *guard() const { return m_guard; }
     QString stateText() const;
     QString profileText() const;
 
@@ -44,6 +49,7 @@ private:
     QLabel *m_connection = nullptr;
     QLabel *m_state = nullptr;
     QLabel *m_profile = nullptr;
+    StopGuard *m_guard = nullptr;
 };
 
 } // namespace spoonbot

@@ -1,10 +1,14 @@
 # Widget tests (offscreen). UI-2 and UI-3 add their suites in their marked blocks.
 
 # main window, caregiver, teach, settings (shell)
-spoonbot_add_qtest(NAME tst_mainwindow SOURCES tst_mainwindow.cpp guibench.h LIBS spoonbot::ui LABELS ui)
+spoonbot_add_qtest(NAME tst_mainwindow SOURCES tst_mainwindow.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_teach SOURCES tst_teach.cpp guibench.h ../core/session/sessionposes.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_settings SOURCES tst_settings.cpp LIBS spoonbot::ui LABELS ui)
 target_compile_definitions(tst_mainwindow PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# caregiver trust: STOP anywhere, the primary action, recovery after a stop
+spoonbot_add_qtest(NAME tst_stopanywhere SOURCES tst_stopanywhere.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
+target_compile_definitions(tst_stopanywhere PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # engineering screen (UI-2)
 spoonbot_add_qtest(NAME tst_engineering SOURCES tst_engineering.cpp LIBS spoonbot::ui Qt6::Svg LABELS ui)

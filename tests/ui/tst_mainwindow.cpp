@@ -8,6 +8,7 @@
 #include "common/testmain.h"
 #include "engineering/engineeringscreen.h"
 #include "engineering/measuredview.h"
+#include "feedhelpers.h"
 #include "guibench.h"
 #include "protocol/protocol.h"
 #include "stopbar.h"
@@ -30,46 +31,7 @@
 #include <QVBoxLayout>
 
 using namespace spoonbot;
-
-namespace {
-
-const QString kExamplePoses = QStringLiteral(SPOONBOT_SOURCE_DIR "/resources/poses/example-poses.json");
-//! Emulated time a whole cycle of the example profile needs at most [ms].
-constexpr int kCycleBudgetMs = 60000;
-constexpr int kStepCount = 5;
-
-double maxDistanceDeg(const JointVector &a, const JointVector &b) { return (a - b).cwiseAbs().maxCoeff(); }
-
-//! 1-based caregiver step shown as "now", 0 if none, 6 if every step shows "done".
-int shownStep(const CaregiverScreen &screen)
-{
-    int done = 0;
-    for (int i = 0; i < kStepCount; ++i) {
-        const QString where = screen.stepLabel(i)->accessibleDescription();
-        if (where == QStringLiteral("now"))
-            return i + 1;
-        done += where == QStringLiteral("done") ? 1 : 0;
-    }
-    return done == kStepCount ? kStepCount + 1 : 0;
-}
-
-template <typename Widget>
-Widget *findNamed(QWidget *root, const QString &accessibleName)
-{
-    for (Widget *w : root->findChildren<Widget *>()) {
-        if (w->accessibleName() == accessibleName)
-            return w;
-    }
-    return nullptr;
-}
-
-//! Puts the example poses file into `directory` as the profile "Example".
-bool installExample(const QString &directory)
-{
-    return QFile::copy(kExamplePoses, directory + QStringLiteral("/Example.json"));
-}
-
-} // namespace
+using namespace spoonbot::test;
 
 class TestMainWindow : public QObject
 {
