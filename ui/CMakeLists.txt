@@ -6,6 +6,7 @@ set(spoonbot_ui_shell_sources
     messageline.cpp messageline.h
     plainwords.cpp plainwords.h
     stopbar.cpp stopbar.h
+    stopguard.cpp stopguard.h
     caregiver/caregiverscreen.cpp caregiver/caregiverscreen.h
     caregiver/switchinput.cpp caregiver/switchinput.h
     teach/jogpanel.cpp teach/jogpanel.h
