@@ -13,16 +13,26 @@ trap 'rm -rf "$work"' EXIT
 # A first start: no saved port, robot file or profiles from this machine.
 export XDG_CONFIG_HOME=$work/config XDG_DATA_HOME=$work/data XDG_CACHE_HOME=$work/cache
 unset QT_QPA_PLATFORM
-xvfb-run -a -s "-screen 0 1280x800x24" \
-    "$build_dir/app/spoonbot" --port sim --screenshot "$work/shots"
+# XVFB_SERVER_NUM=N runs the X server as :N (default: the first free one).
+xvfb_display=(-a)
+[ -z "${XVFB_SERVER_NUM:-}" ] || xvfb_display=(-n "$XVFB_SERVER_NUM")
 
-shopt -s nullglob
-shots=("$work"/shots/*.png)
-[ ${#shots[@]} -gt 0 ] || { echo "spoonbot saved no screenshots" >&2; exit 1; }
-mkdir -p "$out"
-rm -f "$out"/*.png
-for shot in "${shots[@]}"; do
-    # Metadata (timestamps) stripped, so unchanged screens give unchanged files.
-    convert "$shot" -strip "$out/$(basename "$shot")"
-    echo "$out/$(basename "$shot")"
-done
+# The usual laptop screen in resources/screenshots/, the smallest supported one (800 x 480,
+# the Feed screen's compact layout) in resources/screenshots/800x480/.
+shoot() { # SIZE DIR
+    rm -rf "$work/shots"
+    xvfb-run "${xvfb_display[@]}" -s "-screen 0 ${1}x24" \
+        "$build_dir/app/spoonbot" --port sim --screenshot "$work/shots"
+    shopt -s nullglob
+    local shots=("$work"/shots/*.png)
+    [ ${#shots[@]} -gt 0 ] || { echo "spoonbot saved no screenshots at $1" >&2; exit 1; }
+    mkdir -p "$2"
+    rm -f "$2"/*.png
+    for shot in "${shots[@]}"; do
+        # Metadata (timestamps) stripped, so unchanged screens give unchanged files.
+        convert "$shot" -strip "$2/$(basename "$shot")"
+        echo "$2/$(basename "$shot")"
+    done
+}
+shoot 1280x800 "$out"
+shoot 800x480 "$out/800x480"

@@ -11,6 +11,7 @@
 #include "teach/teachscreen.h"
 #include "view3d/armview3d.h"
 
+#include <QLayout>
 #include <QScrollArea>
 #include <QTabBar>
 #include <QTabWidget>
@@ -24,8 +25,8 @@ using session::SessionState;
 
 namespace {
 
-//! The engineer's dense screens scroll on a small display rather than make the whole
-//! window (and with it the caregiver's screen) taller than 800 px.
+//! The dense screens (Teach, Engineering, Settings) scroll on a small display rather than
+//! make the whole window (and with it the caregiver's screen) taller than the screen.
 QScrollArea *scrollable(QWidget *page)
 {
     auto *area = new QScrollArea;
@@ -53,7 +54,7 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     m_tabs = new QTabWidget(this);
     m_tabs->setAccessibleName(tr("Screens"));
     m_tabs->addTab(m_caregiver, tr("Feed"));
-    m_tabs->addTab(m_teach, tr("Teach"));
+    m_tabs->addTab(scrollable(m_teach), tr("Teach"));
     m_tabs->addTab(scrollable(m_engineering), tr("Engineering"));
     m_tabs->addTab(m_armView, tr("3D view"));
     m_tabs->addTab(scrollable(m_settings), tr("Settings"));
@@ -119,6 +120,21 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     showConnection();
     showState();
     showProfile();
+}
+
+void MainWindow::fitTo(const QRect &availablePx)
+{
+    m_caregiver->setCompact(availablePx.height() < kCompactScreenHeightPx);
+    // The new minimum sizes reach the window now, from the Feed screen out, not after the
+    // resize was clamped to the old ones.
+    for (QWidget *w = m_caregiver; w; w = w->parentWidget()) {
+        if (QLayout *l = w->layout()) {
+            l->invalidate();
+            l->activate();
+        }
+    }
+    resize(availablePx.size());
+    move(availablePx.topLeft());
 }
 
 void MainWindow::showScreen(QWidget *screen)

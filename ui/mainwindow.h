@@ -19,6 +19,9 @@ class SettingsScreen;
 class StopBar;
 class TeachScreen;
 
+//! Screens less tall than this [px] get the Feed screen's compact layout.
+inline constexpr int kCompactScreenHeightPx = 700;
+
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
@@ -28,6 +31,9 @@ public:
 
     StopBar *stopBar() const { return m_stopBar; }
     QTabWidget *tabs() const { return m_tabs; }
+    //! Fills `availablePx` (the screen's free area); below kCompactScreenHeightPx the Feed
+    //! screen takes its compact layout.
+    void fitTo(const QRect &availablePx);
     //! Makes the tab holding `screen` (one of the screens below) the current one.
     void showScreen(QWidget *screen);
     CaregiverScreen *caregiver() const { return m_caregiver; }

@@ -12,6 +12,7 @@
 #include <QElapsedTimer>
 #include <QFile>
 #include <QIcon>
+#include <QScreen>
 #include <QTabWidget>
 #include <QTextStream>
 #include <QTimer>
@@ -75,7 +76,7 @@ int main(int argc, char **argv)
             QTextStream(stderr) << "robot configuration not used: " << s.error().message.c_str() << '\n';
     }
     spoonbot::MainWindow window(context);
-    window.resize(1280, 800);
+    window.fitTo(window.screen()->availableGeometry());
     window.show();
     context.connectTo(parser.isSet(port) ? parser.value(port) : spoonbot::SettingsScreen::savedPortName());
 

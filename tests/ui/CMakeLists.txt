@@ -5,6 +5,8 @@ spoonbot_add_qtest(NAME tst_mainwindow SOURCES tst_mainwindow.cpp guibench.h fee
 spoonbot_add_qtest(NAME tst_teach SOURCES tst_teach.cpp guibench.h ../core/session/sessionposes.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_settings SOURCES tst_settings.cpp LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_screenwords SOURCES tst_screenwords.cpp guibench.h LIBS spoonbot::ui LABELS ui)
+spoonbot_add_qtest(NAME tst_screensizes SOURCES tst_screensizes.cpp guibench.h LIBS spoonbot::ui LABELS ui)
+target_compile_definitions(tst_screensizes PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_definitions(tst_mainwindow PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # caregiver trust: STOP anywhere, the primary action, recovery after a stop

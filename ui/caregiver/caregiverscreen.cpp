@@ -5,7 +5,7 @@
 #include <QButtonGroup>
 #include <QComboBox>
 #include <QEvent>
-#include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QKeyEvent>
@@ -21,8 +21,18 @@ using session::SessionState;
 
 namespace {
 
-constexpr int kFeedHeightPx = 150;
-constexpr int kBowlHeightPx = 96;
+//! Heights [px] and font factors (× the screen's font) of one layout.
+struct Sizes
+{
+    int bowlPx, feedPx, stepPx, progressPx, pausePx;
+    double bowlFont, feedFont, reasonFont, stepFont, pauseFont, optionFont;
+};
+constexpr Sizes kLarge{96, 150, 40, 28, 64, 2.0, 4.0, 1.6, 1.4, 1.8, 1.3};
+//! Fits 800 x 480 under the STOP bar; everything touched stays at least 44 px high.
+constexpr Sizes kCompact{52, 80, 28, 12, 80, 1.4, 2.4, 1.2, 1.1, 1.4, 1.0};
+constexpr int kTouchHeightPx = 44;
+//! Width of an option combo in the compact row [px]: about 12 characters of the choice.
+constexpr int kCompactComboWidthPx = 150;
 //! Dwell choices at the mouth [s]; 0 = wait for Done.
 constexpr std::array<double, 4> kDwellChoicesS{0.0, 2.0, 4.0, 6.0};
 
@@ -46,8 +56,6 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
         auto *button = new QPushButton(tr("Bowl %1").arg(b + 1), this);
         button->setCheckable(true);
         button->setAccessibleName(tr("Bowl %1").arg(b + 1));
-        button->setMinimumHeight(kBowlHeightPx);
-        button->setFont(scaled(font(), 2.0, true));
         button->setStyleSheet(QStringLiteral("QPushButton:checked { background: #1565c0; color: white; }"));
         m_bowlGroup->addButton(button, b);
         bowlRow->addWidget(button);
@@ -59,8 +67,6 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     m_feed = new QPushButton(tr("Feed"), this);
     m_feed->setAccessibleName(tr("Feed"));
     m_feed->setToolTip(tr("Space or Enter"));
-    m_feed->setMinimumHeight(kFeedHeightPx);
-    m_feed->setFont(scaled(font(), 4.0, true));
     m_feed->setStyleSheet(QStringLiteral("QPushButton:enabled { background: #2e7d32; color: white; }"));
     m_feed->installEventFilter(this);
     connect(m_feed, &QPushButton::clicked, this, &CaregiverScreen::feed);
@@ -68,20 +74,17 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     m_done = new QPushButton(tr("Done"), this);
     m_done->setAccessibleName(tr("Done: take the spoon back"));
     m_done->setToolTip(tr("The person has eaten: the spoon goes back (Space or Enter)"));
-    m_done->setMinimumHeight(kFeedHeightPx);
-    m_done->setFont(scaled(font(), 4.0, true));
     m_done->setStyleSheet(QStringLiteral("QPushButton { background: #f9a825; }"));
     m_done->installEventFilter(this);
     connect(m_done, &QPushButton::clicked, &m_session, &session::FeedingSession::done);
 
-    auto *feedRow = new QHBoxLayout;
-    feedRow->addWidget(m_feed, 2);
-    feedRow->addWidget(m_done, 1);
+    m_feedRow = new QHBoxLayout;
+    m_feedRow->addWidget(m_feed, 2);
+    m_feedRow->addWidget(m_done, 1);
 
     m_reason = new QLabel(this);
     m_reason->setAccessibleDescription(tr("Why Feed is not available")); // the text is read, not a fixed name
     m_reason->setWordWrap(true);
-    m_reason->setFont(scaled(font(), 1.6));
 
     auto *stepsRow = new QHBoxLayout;
     const std::array<CaregiverPhase, 5> steps{CaregiverPhase::ToBowl, CaregiverPhase::Scooping, CaregiverPhase::ToMouth,
@@ -89,9 +92,7 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     for (std::size_t i = 0; i < steps.size(); ++i) {
         auto *label = new QLabel(session::displayName(steps[i]), this);
         label->setAlignment(Qt::AlignCenter);
-        label->setFont(scaled(font(), 1.4));
         label->setAccessibleName(tr("Step %1: %2").arg(i + 1).arg(label->text()));
-        label->setMinimumHeight(40);
         stepsRow->addWidget(label);
         m_steps[i] = label;
     }
@@ -99,23 +100,21 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     m_progress->setAccessibleName(tr("Progress of the feeding"));
     m_progress->setRange(0, 1000);
     m_progress->setTextVisible(false);
-    m_progress->setMinimumHeight(28);
 
     m_pause = new QPushButton(tr("Pause"), this);
     m_pause->setAccessibleName(tr("Pause or continue"));
-    m_pause->setMinimumHeight(64);
-    m_pause->setFont(scaled(font(), 1.8, true));
     connect(m_pause, &QPushButton::clicked, this, &CaregiverScreen::togglePause);
 
-    auto *layout = new QVBoxLayout(this);
-    layout->addLayout(bowlRow);
-    layout->addLayout(feedRow);
-    layout->addWidget(m_reason);
-    layout->addLayout(stepsRow);
-    layout->addWidget(m_progress);
-    layout->addWidget(m_pause);
-    layout->addWidget(buildOptions());
-    layout->addStretch(1);
+    m_layout = new QVBoxLayout(this);
+    m_layout->addLayout(bowlRow);
+    m_layout->addLayout(m_feedRow);
+    m_layout->addWidget(m_reason);
+    m_layout->addLayout(stepsRow);
+    m_layout->addWidget(m_progress);
+    m_layout->addWidget(m_pause);
+    m_layout->addWidget(buildOptions());
+    m_layout->addStretch(1);
+    applySizes();
 
     connect(&m_switch, &SwitchInput::activate, this, &CaregiverScreen::activate);
     connect(&m_switch, &SwitchInput::chooseNext, this, [this] { step(+1); });
@@ -132,7 +131,7 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
 QWidget *CaregiverScreen::buildOptions()
 {
     auto *box = new QGroupBox(tr("Options"), this);
-    box->setFont(scaled(font(), 1.3)); // the labels as large as the choices
+    m_options = box;
     m_speed = new QComboBox(box);
     m_speed->setAccessibleName(tr("Speed"));
     m_speed->addItem(tr("Gentle (slow and calm)"), int(SpeedPreset::Gentle));
@@ -148,13 +147,14 @@ QWidget *CaregiverScreen::buildOptions()
     m_controls->addItem(tr("Touch and keyboard (Space = Feed, arrows = bowl)"), int(SwitchMode::Keyboard));
     m_controls->addItem(tr("One switch: bowls light up in turn, press to feed"), int(SwitchMode::OneSwitchScan));
     m_controls->addItem(tr("Two switches: Space = next bowl, Enter = feed"), int(SwitchMode::TwoSwitch));
-    for (QComboBox *combo : {m_speed, m_dwell, m_controls})
-        combo->setFont(scaled(font(), 1.3));
-
-    auto *form = new QFormLayout(box);
-    form->addRow(tr("Speed:"), m_speed);
-    form->addRow(tr("At the mouth:"), m_dwell);
-    form->addRow(tr("Controls:"), m_controls);
+    m_optionsGrid = new QGridLayout(box);
+    const std::array<QString, 3> names{tr("Speed:"), tr("At the mouth:"), tr("Controls:")};
+    const std::array<QComboBox *, 3> combos{m_speed, m_dwell, m_controls};
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        m_optionLabels[i] = new QLabel(names[i], box);
+        m_optionLabels[i]->setBuddy(combos[i]);
+        combos[i]->setMinimumHeight(kTouchHeightPx);
+    }
     connect(m_speed, &QComboBox::activated, this, &CaregiverScreen::editProfile);
     connect(m_dwell, &QComboBox::activated, this, &CaregiverScreen::editProfile);
     connect(m_controls, &QComboBox::activated, this, [this] {
@@ -162,6 +162,60 @@ QWidget *CaregiverScreen::buildOptions()
         m_feed->setFocus();
     });
     return box;
+}
+
+void CaregiverScreen::setCompact(bool compact)
+{
+    if (compact == m_compact)
+        return;
+    m_compact = compact;
+    applySizes();
+}
+
+void CaregiverScreen::applySizes()
+{
+    const Sizes &z = m_compact ? kCompact : kLarge;
+    for (QPushButton *bowl : m_bowls) {
+        bowl->setMinimumHeight(z.bowlPx);
+        bowl->setFont(scaled(font(), z.bowlFont, true));
+    }
+    for (QPushButton *big : {m_feed, m_done}) {
+        big->setMinimumHeight(z.feedPx);
+        big->setFont(scaled(font(), z.feedFont, true));
+    }
+    m_reason->setFont(scaled(font(), z.reasonFont));
+    for (QLabel *step : m_steps) {
+        step->setFont(scaled(font(), z.stepFont));
+        step->setMinimumHeight(z.stepPx);
+    }
+    m_progress->setMinimumHeight(z.progressPx);
+    m_pause->setMinimumHeight(z.pausePx);
+    m_pause->setFont(scaled(font(), z.pauseFont, true));
+
+    // Compact: Pause beside Feed and Done, the options side by side without a title.
+    m_layout->removeWidget(m_pause);
+    m_feedRow->removeWidget(m_pause);
+    if (m_compact)
+        m_feedRow->addWidget(m_pause, 1);
+    else
+        m_layout->insertWidget(m_layout->indexOf(m_progress) + 1, m_pause);
+    m_options->setTitle(m_compact ? QString() : tr("Options"));
+    m_options->setFont(scaled(font(), z.optionFont)); // the labels as large as the choices
+    const std::array<QComboBox *, 3> combos{m_speed, m_dwell, m_controls};
+    for (std::size_t i = 0; i < combos.size(); ++i) {
+        const int at = static_cast<int>(i);
+        m_optionsGrid->removeWidget(m_optionLabels[i]);
+        m_optionsGrid->removeWidget(combos[i]);
+        m_optionsGrid->addWidget(m_optionLabels[i], m_compact ? 0 : at, m_compact ? 2 * at : 0);
+        m_optionsGrid->addWidget(combos[i], m_compact ? 0 : at, m_compact ? 2 * at + 1 : 1);
+        m_optionsGrid->setColumnStretch(2 * at + 1, m_compact ? 1 : 0);
+        combos[i]->setFont(scaled(font(), z.optionFont));
+        // Long choices are cut short in the compact row rather than widen the screen; the
+        // size policy, not the combo's own (cached) minimum, sets how narrow it may be.
+        combos[i]->setSizePolicy(m_compact ? QSizePolicy::Ignored : QSizePolicy::Preferred, QSizePolicy::Fixed);
+        combos[i]->setMinimumWidth(m_compact ? kCompactComboWidthPx : 0);
+    }
+    m_optionsGrid->setColumnStretch(1, 1);
 }
 
 void CaregiverScreen::selectBowl(int bowl)

@@ -12,6 +12,10 @@
 
 class QButtonGroup;
 class QComboBox;
+class QGridLayout;
+class QGroupBox;
+class QHBoxLayout;
+class QVBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -39,6 +43,10 @@ public:
     //! description says "now", "done" or "to come".
     QLabel *stepLabel(int index) const { return m_steps[static_cast<std::size_t>(index)]; }
     SwitchInput &switchInput() { return m_switch; }
+    //! The compact layout for short screens: smaller buttons and fonts, Pause beside Feed,
+    //! the options in one row.
+    void setCompact(bool compact);
+    bool isCompact() const { return m_compact; }
 
 signals:
     //! The caregiver changed the speed or the dwell of the current profile.
@@ -49,6 +57,8 @@ protected:
 
 private:
     QWidget *buildOptions();
+    //! Sizes and fonts of the large (false) or compact (true) layout.
+    void applySizes();
     void feed();
     void activate();
     void step(int delta);
@@ -72,6 +82,12 @@ private:
     QComboBox *m_dwell = nullptr;
     QComboBox *m_controls = nullptr;
     QString m_lastError;
+    bool m_compact = false;
+    QHBoxLayout *m_feedRow = nullptr;
+    QVBoxLayout *m_layout = nullptr;
+    QGroupBox *m_options = nullptr;
+    QGridLayout *m_optionsGrid = nullptr;
+    std::array<QLabel *, 3> m_optionLabels{};
 };
 
 } // namespace spoonbot
