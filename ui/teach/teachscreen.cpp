@@ -61,8 +61,8 @@ TeachScreen::TeachScreen(session::AppContext &context, QWidget *parent)
     columns->addLayout(right, 1);
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(m_profiles);
+    layout->addWidget(m_message); // on top: on a small screen the page scrolls, the message must not
     layout->addLayout(columns, 1);
-    layout->addWidget(m_message);
 
     session::FeedingSession &s = context.session();
     connect(m_jog, &JogPanel::targetChanged, this, [this](const JointVector &target) {
@@ -134,10 +134,13 @@ QWidget *TeachScreen::buildSaveBox()
 QWidget *TeachScreen::buildMoveBox()
 {
     auto *box = new QGroupBox(tr("Test: move to a saved pose"), this);
-    auto *row = new QHBoxLayout(box);
+    // Two rows of three: one row of six made the screen wider than a 1024 px display.
+    auto *grid = new QGridLayout(box);
+    int count = 0;
     const auto add = [&](const QString &name, std::function<std::optional<JointVector>(const UserProfile &)> pose) {
         QPushButton *b = button(name, tr("Move to %1").arg(name), box);
-        row->addWidget(b);
+        grid->addWidget(b, count / 3, count % 3);
+        ++count;
         connect(b, &QPushButton::clicked, this, [this, name, pose] {
             const std::optional<UserProfile> &p = m_context.session().profile();
             moveTo(p ? pose(*p) : std::nullopt, name);
