@@ -5,10 +5,12 @@
 
 #include "caregiver/caregiverscreen.h"
 #include "common/types.h"
+#include "guibench.h"
 
 #include <QApplication>
 #include <QFile>
 #include <QLabel>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QWindow>
 
@@ -39,6 +41,26 @@ inline bool installExample(const QString &directory)
 {
     return QFile::copy(kExamplePoses, directory + QStringLiteral("/Example.json"));
 }
+
+//! A temporary profile directory holding the example profile (a base, so it is made first).
+struct ExampleProfileDirectory
+{
+    ExampleProfileDirectory() { installed = installExample(directory.path()); }
+    QTemporaryDir directory;
+    bool installed = false;
+};
+
+//! The GUI bench on the example profile; check `installed`, then showWindow().
+class ExampleBench : private ExampleProfileDirectory, public GuiBench
+{
+public:
+    ExampleBench()
+        : GuiBench(directory.path())
+    {
+    }
+    using ExampleProfileDirectory::installed;
+    QString profileDirectory() const { return directory.path(); }
+};
 
 //! The first widget of type Widget below `root` with that accessible name, or nullptr.
 template <typename Widget>

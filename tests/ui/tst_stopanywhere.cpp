@@ -6,7 +6,6 @@
 #include "caregiver/caregiverscreen.h"
 #include "common/testmain.h"
 #include "feedhelpers.h"
-#include "guibench.h"
 #include "stopbar.h"
 #include "teach/teachscreen.h"
 
@@ -17,7 +16,6 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStandardPaths>
-#include <QTemporaryDir>
 #include <QTimer>
 
 using namespace spoonbot;
@@ -54,9 +52,8 @@ private slots:
         QFETCH(QString, open);
         QFETCH(bool, touch);
         QFETCH(bool, staysOpen);
-        QTemporaryDir dir;
-        QVERIFY(test::installExample(dir.path()));
-        test::GuiBench bench(dir.path());
+        test::ExampleBench bench;
+        QVERIFY(bench.installed);
         QVERIFY(bench.showWindow());
         MainWindow *window = bench.window.get();
         QVERIFY(bench.connect());
@@ -93,7 +90,7 @@ private slots:
             pressStopInModal();
             box.exec();
         } else if (open == QStringLiteral("filedialog")) {
-            QFileDialog files(window, QStringLiteral("Export"), dir.path());
+            QFileDialog files(window, QStringLiteral("Export"), bench.profileDirectory());
             files.setOption(QFileDialog::DontUseNativeDialog);
             pressStopInModal();
             files.exec();
@@ -130,9 +127,8 @@ private slots:
 
     void stopActsOnPressNotOnRelease()
     {
-        QTemporaryDir dir;
-        QVERIFY(test::installExample(dir.path()));
-        test::GuiBench bench(dir.path());
+        test::ExampleBench bench;
+        QVERIFY(bench.installed);
         QVERIFY(bench.showWindow());
         QVERIFY(bench.connect());
         QPushButton *stop = bench.window->stopBar()->stopButton();
@@ -151,9 +147,8 @@ private slots:
     void clearStopIsFarFromStop()
     {
         QFETCH(QSize, windowSize);
-        QTemporaryDir dir;
-        QVERIFY(test::installExample(dir.path()));
-        test::GuiBench bench(dir.path());
+        test::ExampleBench bench;
+        QVERIFY(bench.installed);
         QVERIFY(bench.showWindow());
         bench.window->resize(windowSize);
         QVERIFY(bench.connect());

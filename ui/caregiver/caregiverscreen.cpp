@@ -24,6 +24,9 @@ constexpr int kBowlHeightPx = 96;
 //! Dwell choices at the mouth [s]; 0 = wait for Done.
 constexpr std::array<double, 4> kDwellChoicesS{0.0, 2.0, 4.0, 6.0};
 
+//! `bowl` wrapped into 0 .. kBowlCount - 1.
+int wrappedBowl(int bowl) { return (bowl % session::kBowlCount + session::kBowlCount) % session::kBowlCount; }
+
 QFont scaled(QFont font, double factor, bool bold = false)
 {
     font.setPointSizeF(font.pointSizeF() * factor);
@@ -50,7 +53,6 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
         m_bowlGroup->addButton(button, b);
         bowlRow->addWidget(button);
         m_bowls[static_cast<std::size_t>(b)] = button;
-        button->installEventFilter(this);
     }
     connect(m_bowlGroup, &QButtonGroup::idClicked, this, &CaregiverScreen::selectBowl);
 
@@ -60,7 +62,6 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     m_feed->setMinimumHeight(kFeedHeightPx);
     m_feed->setFont(scaled(font(), 4.0, true));
     m_feed->setStyleSheet(QStringLiteral("QPushButton:enabled { background: #2e7d32; color: white; }"));
-    m_feed->installEventFilter(this);
     connect(m_feed, &QPushButton::clicked, this, &CaregiverScreen::feed);
 
     m_done = new QPushButton(tr("Done"), this);
@@ -69,7 +70,6 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     m_done->setMinimumHeight(kFeedHeightPx);
     m_done->setFont(scaled(font(), 4.0, true));
     m_done->setStyleSheet(QStringLiteral("QPushButton { background: #f9a825; }"));
-    m_done->installEventFilter(this);
     connect(m_done, &QPushButton::clicked, &m_session, &session::FeedingSession::done);
 
     auto *feedRow = new QHBoxLayout;
@@ -122,7 +122,10 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     connect(&m_session, &session::FeedingSession::phaseChanged, this, &CaregiverScreen::showPhase);
     connect(&m_session, &session::FeedingSession::progressChanged, this,
             [this](double f) { m_progress->setValue(static_cast<int>(f * m_progress->maximum())); });
+    // The switch keys mean the same whatever widget of the screen has the focus.
     installEventFilter(this);
+    for (QWidget *child : findChildren<QWidget *>())
+        child->installEventFilter(this);
     selectBowl(0);
     showPhase(m_session.phase());
 }
@@ -157,14 +160,14 @@ QWidget *CaregiverScreen::buildOptions()
     connect(m_dwell, &QComboBox::activated, this, &CaregiverScreen::editProfile);
     connect(m_controls, &QComboBox::activated, this, [this] {
         m_switch.setMode(static_cast<SwitchMode>(m_controls->currentData().toInt()));
-        m_feed->setFocus();
+        focusPrimary();
     });
     return box;
 }
 
 void CaregiverScreen::selectBowl(int bowl)
 {
-    m_bowl = (bowl % session::kBowlCount + session::kBowlCount) % session::kBowlCount;
+    m_bowl = wrappedBowl(bowl);
     m_bowls[static_cast<std::size_t>(m_bowl)]->setChecked(true);
     m_lastError.clear();
     refresh();
@@ -172,9 +175,17 @@ void CaregiverScreen::selectBowl(int bowl)
 
 void CaregiverScreen::step(int delta)
 {
-    if (m_session.state() != SessionState::Ready)
+    const std::optional<session::UserProfile> &profile = m_session.profile();
+    if (m_session.state() != SessionState::Ready || !profile)
         return;
-    selectBowl(m_bowl + delta);
+    // The next taught bowl that way: a switch user never waits on a bowl Feed refuses.
+    for (int k = 1; k <= session::kBowlCount; ++k) {
+        const int bowl = wrappedBowl(m_bowl + k * delta);
+        if (profile->bowlTaught(bowl)) {
+            selectBowl(bowl);
+            return;
+        }
+    }
 }
 
 void CaregiverScreen::feed()
@@ -184,12 +195,35 @@ void CaregiverScreen::feed()
     refresh();
 }
 
+QPushButton *CaregiverScreen::primaryAction() const
+{
+    switch (m_session.state()) {
+    case SessionState::WaitingForDone: return m_done;
+    case SessionState::Paused: return m_pause;
+    case SessionState::Ready: return m_feed->isEnabled() ? m_feed : nullptr;
+    default: return nullptr;
+    }
+}
+
 void CaregiverScreen::activate()
 {
-    if (m_session.state() == SessionState::WaitingForDone)
-        m_session.done();
-    else if (m_feed->isEnabled())
-        feed();
+    if (QPushButton *primary = primaryAction())
+        primary->click();
+}
+
+void CaregiverScreen::focusPrimary()
+{
+    if (!isVisible())
+        return; // another screen is in use; showEvent() catches up
+    QPushButton *primary = primaryAction();
+    // Without an action the screen itself holds the focus, so no option reacts to a key.
+    (primary ? static_cast<QWidget *>(primary) : this)->setFocus(Qt::OtherFocusReason);
+}
+
+void CaregiverScreen::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    focusPrimary();
 }
 
 void CaregiverScreen::togglePause()
@@ -213,9 +247,14 @@ void CaregiverScreen::editProfile()
 
 bool CaregiverScreen::eventFilter(QObject *watched, QEvent *event)
 {
-    if (event->type() == QEvent::KeyPress) {
+    const auto *widget = qobject_cast<QWidget *>(watched);
+    // A combo's open list is a window of its own: there the keys choose in the list.
+    if (event->type() == QEvent::KeyPress && widget && widget->window() == window()) {
         const auto *key = static_cast<QKeyEvent *>(event);
         if (key->modifiers() == Qt::NoModifier || key->modifiers() == Qt::KeypadModifier) {
+            // A held switch repeats; it must not press Done the moment the spoon arrives.
+            if (key->isAutoRepeat())
+                return m_switch.actionFor(key->key()) != SwitchInput::Action::None;
             if (m_switch.handleKey(key->key()))
                 return true;
         }
@@ -255,6 +294,7 @@ void CaregiverScreen::refresh()
     }
     m_speed->setEnabled(profile.has_value());
     m_dwell->setEnabled(profile.has_value());
+    focusPrimary();
 }
 
 void CaregiverScreen::showPhase(CaregiverPhase phase)

@@ -2,6 +2,8 @@
 // The caregiver's screen (the default): a very large Feed, bowls 1-4 as large buttons,
 // progress by phase, Pause/Continue, Done at the mouth, speed and dwell in plain words, and
 // keyboard / one-switch / two-switch control. Feed is disabled with the reason in words.
+// Space / Enter (and the switches) always mean the visible primary action — Feed, Done or
+// Continue — whatever widget has the focus, and the focus moves to it at every change.
 
 #include "caregiver/switchinput.h"
 #include "session/feedingsession.h"
@@ -32,6 +34,9 @@ public:
     QPushButton *feedButton() const { return m_feed; }
     QPushButton *doneButton() const { return m_done; }
     QPushButton *pauseButton() const { return m_pause; }
+    //! What Space, Enter and the switches press now: Feed, Done or Continue; none while the
+    //! arm moves or nothing can be done.
+    QPushButton *primaryAction() const;
     QPushButton *bowlButton(int bowl) const { return m_bowls[static_cast<std::size_t>(bowl)]; }
     QLabel *reasonLabel() const { return m_reason; }
     QProgressBar *progressBar() const { return m_progress; }
@@ -46,11 +51,13 @@ signals:
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
+    void showEvent(QShowEvent *event) override;
 
 private:
     QWidget *buildOptions();
     void feed();
     void activate();
+    void focusPrimary();
     void step(int delta);
     void togglePause();
     void editProfile();

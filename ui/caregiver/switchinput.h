@@ -1,7 +1,8 @@
 #pragma once
 // How the person or caregiver drives the Feed screen: keyboard/touch, one switch (the bowls
 // are scanned automatically; pressing the switch feeds the highlighted one) or two switches
-// (one chooses the next bowl, the other feeds). Translates keys into two actions.
+// (one chooses the next bowl, the other feeds). Translates keys into these actions; the
+// screen skips bowls that are not taught.
 
 #include <QObject>
 #include <QTimer>
@@ -26,6 +27,9 @@ public:
     void setScanning(bool allowed);
     bool scanning() const { return m_scanTimer.isActive(); }
 
+    enum class Action { None, Activate, Next, Previous };
+    //! What `key` means in the current mode (the table below).
+    Action actionFor(int key) const;
     //! Handles a key; true if it was one of the mode's keys.
     //!   Keyboard: Space/Enter = activate, Left/Up = previous bowl, Right/Down = next bowl.
     //!   One switch: Space/Enter = activate (the scan chooses).
@@ -35,7 +39,7 @@ public:
 signals:
     void chooseNext();
     void choosePrevious();
-    //! The main action: Feed when idle, Done when waiting at the mouth.
+    //! The screen's primary action: Feed, Done or Continue.
     void activate();
 
 private:
