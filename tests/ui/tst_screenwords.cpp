@@ -231,6 +231,10 @@ private slots:
         QVERIFY(bench.context.recorder().recording());
         const QString before = engineering->measuredView().summaryText();
         QVERIFY(bench.runUntil([&] { return engineering->measuredView().summaryText() != before; }, 10000));
+        for (QLabel *label : engineering->measuredView().findChildren<QLabel *>()) {
+            if (label->text() == engineering->measuredView().summaryText())
+                QCOMPARE(spokenName(label), label->text()); // a screen reader reads the new summary
+        }
 
         // Planned, setpoint and measured curves differ by colour and by dash.
         std::set<QRgb> colours;

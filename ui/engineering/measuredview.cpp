@@ -28,7 +28,7 @@ MeasuredView::MeasuredView(QWidget *parent) : QWidget(parent)
     m_view->setAccessibleName(tr("Measured versus planned chart"));
     m_summary = new QLabel(tr("Run a curve on the robot to compare what it did with the plan."), this);
     m_summary->setWordWrap(true);
-    m_summary->setAccessibleName(tr("Tracking summary"));
+    m_summary->setAccessibleDescription(tr("Tracking summary")); // read by its text, which changes
     layout->addWidget(m_view, 1);
     layout->addWidget(m_summary);
 }
