@@ -163,30 +163,54 @@ private slots:
         QVERIFY(bench.runUntil([&] { return bench.context.session().state() == session::SessionState::WaitingForDone; },
                                kCycleBudgetMs));
 
-        const QString shots = qEnvironmentVariable("SPOONBOT_SCREENSHOT_DIR");
         QTabWidget *tabs = window->tabs();
         for (int i = 0; i < tabs->count(); ++i) {
-            tabs->setCurrentIndex(i);
-            QCoreApplication::processEvents();
-            QCOMPARE(window->size(), screen);
-            const QPixmap grab = window->grab();
-            if (!shots.isEmpty()) {
-                QDir().mkpath(shots);
-                grab.save(QStringLiteral("%1/%2x%3-%4.png").arg(shots).arg(screen.width()).arg(screen.height()).arg(i + 1));
-            }
-            QList<const QWidget *> touched{window->stopBar()};
-            if (i == 0) {
-                touched << feed;
-                for (const QWidget *w : std::initializer_list<const QWidget *>{window->stopBar()->stopButton(), feed->feedButton(),
-                                                                        feed->doneButton(), feed->bowlButton(0),
-                                                                        feed->bowlButton(3)})
-                    QVERIFY2(w->isVisible(), qPrintable(describe(w)));
-            }
-            const QStringList problems = layoutProblems(window, {window->stopBar(), tabs->currentWidget()}, touched);
-            QVERIFY2(problems.isEmpty(), qPrintable(QStringLiteral("%1 at %2x%3:\n  %4")
-                                                        .arg(tabs->tabText(i)).arg(screen.width()).arg(screen.height())
-                                                        .arg(problems.join(QStringLiteral("\n  ")))));
+            const QStringList problems = screenProblems(*window, screen, i, true);
+            QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QStringLiteral("\n  "))));
         }
+        // Stopped: Clear stop and the longest state line share the bar with STOP.
+        QTest::mouseClick(window->stopBar()->stopButton(), Qt::LeftButton);
+        QVERIFY(window->stopBar()->clearButton()->isVisible());
+        const QStringList problems = screenProblems(*window, screen, 0, false);
+        QVERIFY2(problems.isEmpty(), qPrintable(problems.join(QStringLiteral("\n  "))));
+    }
+
+private:
+    //! Shows screen `index` and lists what is wrong with it on `screen` (empty: nothing),
+    //! at the mouth (Done shown) or stopped; saves its grab as <size>-<index>-<when>.png when SPOONBOT_SCREENSHOT_DIR is set.
+    static QStringList screenProblems(MainWindow &window, QSize screen, int index, bool atMouth)
+    {
+        QTabWidget *tabs = window.tabs();
+        tabs->setCurrentIndex(index);
+        QCoreApplication::processEvents();
+        const QString when = atMouth ? QStringLiteral("at-mouth") : QStringLiteral("stopped");
+        const QString where = QStringLiteral("%1 (%2) at %3x%4:").arg(tabs->tabText(index), when)
+                                  .arg(window.width()).arg(window.height());
+        if (const QString shots = qEnvironmentVariable("SPOONBOT_SCREENSHOT_DIR"); !shots.isEmpty()) {
+            QDir().mkpath(shots);
+            window.grab().save(QStringLiteral("%1/%2x%3-%4-%5.png").arg(shots).arg(window.width()).arg(window.height())
+                                   .arg(index + 1).arg(when));
+        }
+        CaregiverScreen *feed = window.caregiver();
+        QList<const QWidget *> touched{window.stopBar()};
+        QStringList problems;
+        if (window.size() != screen)
+            problems << QStringLiteral("the window grew to %1x%2").arg(window.width()).arg(window.height());
+        if (index == 0) {
+            touched << feed;
+            QList<const QWidget *> shown{window.stopBar()->stopButton(), feed->feedButton(), feed->bowlButton(0),
+                                         feed->bowlButton(3)};
+            if (atMouth)
+                shown << feed->doneButton();
+            for (const QWidget *w : shown) {
+                if (!w->isVisible())
+                    problems << QStringLiteral("%1 is not shown").arg(describe(w));
+            }
+        }
+        problems << layoutProblems(&window, {window.stopBar(), tabs->currentWidget()}, touched);
+        if (problems.isEmpty())
+            return {};
+        return QStringList{where} << problems;
     }
 };
 
