@@ -3,8 +3,11 @@
 set(spoonbot_ui_shell_sources
     escapestop.cpp escapestop.h
     mainwindow.cpp mainwindow.h
+    messageline.cpp messageline.h
+    plainwords.cpp plainwords.h
     savefailure.cpp savefailure.h
     stopbar.cpp stopbar.h
+    stopguard.cpp stopguard.h
     caregiver/caregiverscreen.cpp caregiver/caregiverscreen.h
     caregiver/switchinput.cpp caregiver/switchinput.h
     teach/jogpanel.cpp teach/jogpanel.h

@@ -5,16 +5,20 @@
 #include "escapestop.h"
 #include "kinematics/fksolverdh.h"
 #include "link/portdiscovery.h"
+#include "plainwords.h"
 #include "savefailure.h"
 #include "settings/settingsscreen.h"
 #include "stopbar.h"
 #include "teach/teachscreen.h"
 #include "view3d/armview3d.h"
 
+#include <QLayout>
 #include <QScrollArea>
 #include <QTabBar>
 #include <QTabWidget>
 #include <QVBoxLayout>
+
+#include <utility>
 
 namespace spoonbot {
 
@@ -22,8 +26,8 @@ using session::SessionState;
 
 namespace {
 
-//! The engineer's dense screens scroll on a small display rather than make the whole
-//! window (and with it the caregiver's screen) taller than 800 px.
+//! The dense screens (Teach, Engineering, Settings) scroll on a small display rather than
+//! make the whole window (and with it the caregiver's screen) taller than the screen.
 QScrollArea *scrollable(QWidget *page)
 {
     auto *area = new QScrollArea;
@@ -51,7 +55,7 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     m_tabs = new QTabWidget(this);
     m_tabs->setAccessibleName(tr("Screens"));
     m_tabs->addTab(m_caregiver, tr("Feed"));
-    m_tabs->addTab(m_teach, tr("Teach"));
+    m_tabs->addTab(scrollable(m_teach), tr("Teach"));
     m_tabs->addTab(scrollable(m_engineering), tr("Engineering"));
     m_tabs->addTab(m_armView, tr("3D view"));
     m_tabs->addTab(scrollable(m_settings), tr("Settings"));
@@ -87,8 +91,29 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
             m_stopBar->setProfileText(tr("%1 (not saved: %2)").arg(p.name, plainSaveReason(saved.error())));
     });
     connect(m_engineering, &EngineeringScreen::executeRequested, this, [this](const ExecutablePlan &plan) {
-        if (m_context.session().state() == SessionState::Ready && m_context.link().execute(plan))
+        session::FeedingSession &session = m_context.session();
+        const Status result = session.state() == SessionState::Ready
+                                  ? m_context.link().execute(plan)
+                                  : Status(Error{ErrorCode::Infeasible, session.feedBlockedReason(0).toStdString()});
+        if (result)
             m_context.recorder().recordNextPlan();
+        m_engineering->showRunResult(result);
+    });
+    connect(m_engineering, &EngineeringScreen::moveToStartRequested, this, [this](const JointVector &startDeg) {
+        const Status result = m_context.session().moveTo(startDeg);
+        m_engineeringMove = result.ok();
+        m_engineering->showMoveToStartResult(result);
+    });
+    connect(&s, &session::FeedingSession::moveFinished, this, [this] {
+        if (std::exchange(m_engineeringMove, false))
+            m_engineering->showAtStart();
+    });
+    connect(&context.link(), &link::RobotLink::errorOccurred, this, [this](const link::LinkError &error) {
+        if (!endsConnection(error.kind))
+            return;
+        m_connectionError = plainLinkError(error, m_context.link().info().portName);
+        m_stopBar->setConnectionDetails(error.message);
+        showConnection();
     });
     connect(&context.recorder(), &session::TelemetryRecorder::recorded, m_engineering, &EngineeringScreen::setMeasured);
     connect(&context.config(), &RobotConfigStore::modelChanged, this,
@@ -96,6 +121,21 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     showConnection();
     showState();
     showProfile();
+}
+
+void MainWindow::fitTo(const QRect &availablePx)
+{
+    m_caregiver->setCompact(availablePx.height() < kCompactScreenHeightPx);
+    // The new minimum sizes reach the window now, from the Feed screen out, not after the
+    // resize was clamped to the old ones.
+    for (QWidget *w = m_caregiver; w; w = w->parentWidget()) {
+        if (QLayout *l = w->layout()) {
+            l->invalidate();
+            l->activate();
+        }
+    }
+    resize(availablePx.size());
+    move(availablePx.topLeft());
 }
 
 void MainWindow::showScreen(QWidget *screen)
@@ -110,8 +150,16 @@ void MainWindow::showScreen(QWidget *screen)
 void MainWindow::showConnection()
 {
     const link::LinkInfo &info = m_context.link().info();
-    switch (m_context.link().state()) {
-    case link::LinkState::Disconnected: m_stopBar->setConnectionText(tr("Not connected")); break;
+    const link::LinkState state = m_context.link().state();
+    if (state != link::LinkState::Disconnected) {
+        m_connectionError.clear();
+        m_stopBar->setConnectionDetails({});
+    }
+    switch (state) {
+    case link::LinkState::Disconnected:
+        m_stopBar->setConnectionText(m_connectionError.isEmpty() ? tr("Not connected")
+                                                                 : tr("Not connected. %1").arg(m_connectionError));
+        break;
     case link::LinkState::Connecting: m_stopBar->setConnectionText(tr("Connecting…")); break;
     default:
         m_stopBar->setConnectionText(tr("%1 — firmware %2").arg(info.displayName, info.firmwareVersion));
@@ -127,7 +175,9 @@ void MainWindow::showState()
     StatusSeverity severity = StatusSeverity::Normal;
     switch (state) {
     case SessionState::Moving:
-        text = tr("Moving — %1").arg(session::displayName(s.phase()));
+        // Teach and engineering moves have no caregiver phase: then the state alone.
+        if (s.phase() != session::CaregiverPhase::None && s.phase() != session::CaregiverPhase::Done)
+            text = tr("Moving — %1").arg(session::displayName(s.phase()));
         severity = StatusSeverity::Busy;
         break;
     case SessionState::Paused:

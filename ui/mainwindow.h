@@ -19,6 +19,9 @@ class SettingsScreen;
 class StopBar;
 class TeachScreen;
 
+//! Screens less tall than this [px] get the Feed screen's compact layout.
+inline constexpr int kCompactScreenHeightPx = 700;
+
 class MainWindow : public QMainWindow
 {
     Q_OBJECT
@@ -28,6 +31,9 @@ public:
 
     StopBar *stopBar() const { return m_stopBar; }
     QTabWidget *tabs() const { return m_tabs; }
+    //! Fills `availablePx` (the screen's free area); below kCompactScreenHeightPx the Feed
+    //! screen takes its compact layout.
+    void fitTo(const QRect &availablePx);
     //! Makes the tab holding `screen` (one of the screens below) the current one.
     void showScreen(QWidget *screen);
     CaregiverScreen *caregiver() const { return m_caregiver; }
@@ -50,6 +56,8 @@ private:
     ArmView3D *m_armView = nullptr;
     SettingsScreen *m_settings = nullptr;
     EscapeStop *m_escape = nullptr;
+    QString m_connectionError;     //!< why the last connection failed or ended, in plain words
+    bool m_engineeringMove = false; //!< the running teach move is the engineering screen's Move to start
 };
 
 } // namespace spoonbot

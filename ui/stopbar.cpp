@@ -1,5 +1,7 @@
 #include "stopbar.h"
 
+#include "stopguard.h"
+
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -13,10 +15,12 @@ namespace {
 constexpr int kStopHeightPx = 84;
 constexpr int kStopWidthPx = 220;
 
-QLabel *statusLabel(const QString &accessibleName, QWidget *parent)
+//! A line whose text changes: no fixed accessible name, so a screen reader reads the text
+//! itself (and QLabel announces each change); `what` is said after it as the description.
+QLabel *statusLabel(const QString &what, QWidget *parent)
 {
     auto *label = new QLabel(parent);
-    label->setAccessibleName(accessibleName);
+    label->setAccessibleDescription(what);
     label->setTextInteractionFlags(Qt::TextSelectableByMouse);
     QFont font = label->font();
     font.setPointSizeF(font.pointSizeF() * 1.25);
@@ -65,6 +69,7 @@ StopBar::StopBar(QWidget *parent)
     m_state = statusLabel(tr("Robot state"), this);
     m_profile = statusLabel(tr("User profile"), this);
     m_state->setWordWrap(true);
+    m_connection->setWordWrap(true);
 
     auto *status = new QGridLayout;
     status->addWidget(new QLabel(tr("Robot:"), this), 0, 0);
@@ -78,14 +83,20 @@ StopBar::StopBar(QWidget *parent)
     auto *layout = new QHBoxLayout(this);
     layout->setContentsMargins(6, 4, 6, 4);
     layout->addWidget(m_stop);
-    layout->addWidget(m_clear);
     layout->addLayout(status, 1);
+    // At the far end: a second press on STOP must never land on it.
+    layout->addWidget(m_clear);
 
-    connect(m_stop, &QPushButton::clicked, this, &StopBar::stopClicked);
+    // On press, not on release: sliding off STOP must not cancel it.
+    connect(m_stop, &QPushButton::pressed, this, &StopBar::stopClicked);
+    m_guard = new StopGuard(m_stop, this);
+    connect(m_guard, &StopGuard::stopRequested, this, &StopBar::stopClicked);
     connect(m_clear, &QPushButton::clicked, this, &StopBar::clearClicked);
 }
 
 void StopBar::setConnectionText(const QString &text) { m_connection->setText(text); }
+
+void StopBar::setConnectionDetails(const QString &details) { m_connection->setToolTip(details); }
 
 void StopBar::setStateText(const QString &text, StatusSeverity severity)
 {
@@ -98,6 +109,8 @@ void StopBar::setProfileText(const QString &text) { m_profile->setText(text); }
 void StopBar::setLatched(bool latched) { m_clear->setVisible(latched); }
 
 QString StopBar::stateText() const { return m_state->text(); }
+
+QString StopBar::connectionText() const { return m_connection->text(); }
 
 QString StopBar::profileText() const { return m_profile->text(); }
 

@@ -1,9 +1,11 @@
 #include "caregiver/caregiverscreen.h"
 
+#include "plainwords.h"
+
 #include <QButtonGroup>
 #include <QComboBox>
 #include <QEvent>
-#include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QKeyEvent>
@@ -19,10 +21,23 @@ using session::SessionState;
 
 namespace {
 
-constexpr int kFeedHeightPx = 150;
-constexpr int kBowlHeightPx = 96;
+//! Heights [px] and font factors (× the screen's font) of one layout.
+struct Sizes
+{
+    int bowlPx, feedPx, stepPx, progressPx, pausePx;
+    double bowlFont, feedFont, reasonFont, stepFont, pauseFont, optionFont;
+};
+constexpr Sizes kLarge{96, 150, 40, 28, 64, 2.0, 4.0, 1.6, 1.4, 1.8, 1.3};
+//! Fits 800 x 480 under the STOP bar; everything touched stays at least 44 px high.
+constexpr Sizes kCompact{52, 80, 28, 12, 80, 1.4, 2.4, 1.2, 1.1, 1.4, 1.0};
+constexpr int kTouchHeightPx = 44;
+//! Width of an option combo in the compact row [px]: about 12 characters of the choice.
+constexpr int kCompactComboWidthPx = 150;
 //! Dwell choices at the mouth [s]; 0 = wait for Done.
 constexpr std::array<double, 4> kDwellChoicesS{0.0, 2.0, 4.0, 6.0};
+
+//! `bowl` wrapped into 0 .. kBowlCount - 1.
+int wrappedBowl(int bowl) { return (bowl % session::kBowlCount + session::kBowlCount) % session::kBowlCount; }
 
 QFont scaled(QFont font, double factor, bool bold = false)
 {
@@ -44,42 +59,32 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
         auto *button = new QPushButton(tr("Bowl %1").arg(b + 1), this);
         button->setCheckable(true);
         button->setAccessibleName(tr("Bowl %1").arg(b + 1));
-        button->setMinimumHeight(kBowlHeightPx);
-        button->setFont(scaled(font(), 2.0, true));
         button->setStyleSheet(QStringLiteral("QPushButton:checked { background: #1565c0; color: white; }"));
         m_bowlGroup->addButton(button, b);
         bowlRow->addWidget(button);
         m_bowls[static_cast<std::size_t>(b)] = button;
-        button->installEventFilter(this);
     }
     connect(m_bowlGroup, &QButtonGroup::idClicked, this, &CaregiverScreen::selectBowl);
 
     m_feed = new QPushButton(tr("Feed"), this);
     m_feed->setAccessibleName(tr("Feed"));
     m_feed->setToolTip(tr("Space or Enter"));
-    m_feed->setMinimumHeight(kFeedHeightPx);
-    m_feed->setFont(scaled(font(), 4.0, true));
     m_feed->setStyleSheet(QStringLiteral("QPushButton:enabled { background: #2e7d32; color: white; }"));
-    m_feed->installEventFilter(this);
     connect(m_feed, &QPushButton::clicked, this, &CaregiverScreen::feed);
 
     m_done = new QPushButton(tr("Done"), this);
     m_done->setAccessibleName(tr("Done: take the spoon back"));
     m_done->setToolTip(tr("The person has eaten: the spoon goes back (Space or Enter)"));
-    m_done->setMinimumHeight(kFeedHeightPx);
-    m_done->setFont(scaled(font(), 4.0, true));
     m_done->setStyleSheet(QStringLiteral("QPushButton { background: #f9a825; }"));
-    m_done->installEventFilter(this);
     connect(m_done, &QPushButton::clicked, &m_session, &session::FeedingSession::done);
 
-    auto *feedRow = new QHBoxLayout;
-    feedRow->addWidget(m_feed, 2);
-    feedRow->addWidget(m_done, 1);
+    m_feedRow = new QHBoxLayout;
+    m_feedRow->addWidget(m_feed, 2);
+    m_feedRow->addWidget(m_done, 1);
 
     m_reason = new QLabel(this);
-    m_reason->setAccessibleName(tr("Why Feed is not available"));
+    m_reason->setAccessibleDescription(tr("Why Feed is not available")); // the text is read, not a fixed name
     m_reason->setWordWrap(true);
-    m_reason->setFont(scaled(font(), 1.6));
 
     auto *stepsRow = new QHBoxLayout;
     const std::array<CaregiverPhase, 5> steps{CaregiverPhase::ToBowl, CaregiverPhase::Scooping, CaregiverPhase::ToMouth,
@@ -87,9 +92,7 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     for (std::size_t i = 0; i < steps.size(); ++i) {
         auto *label = new QLabel(session::displayName(steps[i]), this);
         label->setAlignment(Qt::AlignCenter);
-        label->setFont(scaled(font(), 1.4));
         label->setAccessibleName(tr("Step %1: %2").arg(i + 1).arg(label->text()));
-        label->setMinimumHeight(40);
         stepsRow->addWidget(label);
         m_steps[i] = label;
     }
@@ -97,23 +100,21 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     m_progress->setAccessibleName(tr("Progress of the feeding"));
     m_progress->setRange(0, 1000);
     m_progress->setTextVisible(false);
-    m_progress->setMinimumHeight(28);
 
     m_pause = new QPushButton(tr("Pause"), this);
     m_pause->setAccessibleName(tr("Pause or continue"));
-    m_pause->setMinimumHeight(64);
-    m_pause->setFont(scaled(font(), 1.8, true));
     connect(m_pause, &QPushButton::clicked, this, &CaregiverScreen::togglePause);
 
-    auto *layout = new QVBoxLayout(this);
-    layout->addLayout(bowlRow);
-    layout->addLayout(feedRow);
-    layout->addWidget(m_reason);
-    layout->addLayout(stepsRow);
-    layout->addWidget(m_progress);
-    layout->addWidget(m_pause);
-    layout->addWidget(buildOptions());
-    layout->addStretch(1);
+    m_layout = new QVBoxLayout(this);
+    m_layout->addLayout(bowlRow);
+    m_layout->addLayout(m_feedRow);
+    m_layout->addWidget(m_reason);
+    m_layout->addLayout(stepsRow);
+    m_layout->addWidget(m_progress);
+    m_layout->addWidget(m_pause);
+    m_layout->addWidget(buildOptions());
+    m_layout->addStretch(1);
+    applySizes();
 
     connect(&m_switch, &SwitchInput::activate, this, &CaregiverScreen::activate);
     connect(&m_switch, &SwitchInput::chooseNext, this, [this] { step(+1); });
@@ -122,7 +123,10 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     connect(&m_session, &session::FeedingSession::phaseChanged, this, &CaregiverScreen::showPhase);
     connect(&m_session, &session::FeedingSession::progressChanged, this,
             [this](double f) { m_progress->setValue(static_cast<int>(f * m_progress->maximum())); });
+    // The switch keys mean the same whatever widget of the screen has the focus.
     installEventFilter(this);
+    for (QWidget *child : findChildren<QWidget *>())
+        child->installEventFilter(this);
     selectBowl(0);
     showPhase(m_session.phase());
 }
@@ -130,7 +134,7 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
 QWidget *CaregiverScreen::buildOptions()
 {
     auto *box = new QGroupBox(tr("Options"), this);
-    box->setFont(scaled(font(), 1.3)); // the labels as large as the choices
+    m_options = box;
     m_speed = new QComboBox(box);
     m_speed->setAccessibleName(tr("Speed"));
     m_speed->addItem(tr("Gentle (slow and calm)"), int(SpeedPreset::Gentle));
@@ -146,25 +150,80 @@ QWidget *CaregiverScreen::buildOptions()
     m_controls->addItem(tr("Touch and keyboard (Space = Feed, arrows = bowl)"), int(SwitchMode::Keyboard));
     m_controls->addItem(tr("One switch: bowls light up in turn, press to feed"), int(SwitchMode::OneSwitchScan));
     m_controls->addItem(tr("Two switches: Space = next bowl, Enter = feed"), int(SwitchMode::TwoSwitch));
-    for (QComboBox *combo : {m_speed, m_dwell, m_controls})
-        combo->setFont(scaled(font(), 1.3));
-
-    auto *form = new QFormLayout(box);
-    form->addRow(tr("Speed:"), m_speed);
-    form->addRow(tr("At the mouth:"), m_dwell);
-    form->addRow(tr("Controls:"), m_controls);
+    m_optionsGrid = new QGridLayout(box);
+    const std::array<QString, 3> names{tr("Speed:"), tr("At the mouth:"), tr("Controls:")};
+    const std::array<QComboBox *, 3> combos{m_speed, m_dwell, m_controls};
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        m_optionLabels[i] = new QLabel(names[i], box);
+        m_optionLabels[i]->setBuddy(combos[i]);
+        combos[i]->setMinimumHeight(kTouchHeightPx);
+    }
     connect(m_speed, &QComboBox::activated, this, &CaregiverScreen::editProfile);
     connect(m_dwell, &QComboBox::activated, this, &CaregiverScreen::editProfile);
     connect(m_controls, &QComboBox::activated, this, [this] {
         m_switch.setMode(static_cast<SwitchMode>(m_controls->currentData().toInt()));
-        m_feed->setFocus();
+        focusPrimary();
     });
     return box;
 }
 
+void CaregiverScreen::setCompact(bool compact)
+{
+    if (compact == m_compact)
+        return;
+    m_compact = compact;
+    applySizes();
+}
+
+void CaregiverScreen::applySizes()
+{
+    const Sizes &z = m_compact ? kCompact : kLarge;
+    for (QPushButton *bowl : m_bowls) {
+        bowl->setMinimumHeight(z.bowlPx);
+        bowl->setFont(scaled(font(), z.bowlFont, true));
+    }
+    for (QPushButton *big : {m_feed, m_done}) {
+        big->setMinimumHeight(z.feedPx);
+        big->setFont(scaled(font(), z.feedFont, true));
+    }
+    m_reason->setFont(scaled(font(), z.reasonFont));
+    for (QLabel *step : m_steps) {
+        step->setFont(scaled(font(), z.stepFont));
+        step->setMinimumHeight(z.stepPx);
+    }
+    m_progress->setMinimumHeight(z.progressPx);
+    m_pause->setMinimumHeight(z.pausePx);
+    m_pause->setFont(scaled(font(), z.pauseFont, true));
+
+    // Compact: Pause beside Feed and Done, the options side by side without a title.
+    m_layout->removeWidget(m_pause);
+    m_feedRow->removeWidget(m_pause);
+    if (m_compact)
+        m_feedRow->addWidget(m_pause, 1);
+    else
+        m_layout->insertWidget(m_layout->indexOf(m_progress) + 1, m_pause);
+    m_options->setTitle(m_compact ? QString() : tr("Options"));
+    m_options->setFont(scaled(font(), z.optionFont)); // the labels as large as the choices
+    const std::array<QComboBox *, 3> combos{m_speed, m_dwell, m_controls};
+    for (std::size_t i = 0; i < combos.size(); ++i) {
+        const int at = static_cast<int>(i);
+        m_optionsGrid->removeWidget(m_optionLabels[i]);
+        m_optionsGrid->removeWidget(combos[i]);
+        m_optionsGrid->addWidget(m_optionLabels[i], m_compact ? 0 : at, m_compact ? 2 * at : 0);
+        m_optionsGrid->addWidget(combos[i], m_compact ? 0 : at, m_compact ? 2 * at + 1 : 1);
+        m_optionsGrid->setColumnStretch(2 * at + 1, m_compact ? 1 : 0);
+        combos[i]->setFont(scaled(font(), z.optionFont));
+        // Long choices are cut short in the compact row rather than widen the screen; the
+        // size policy, not the combo's own (cached) minimum, sets how narrow it may be.
+        combos[i]->setSizePolicy(m_compact ? QSizePolicy::Ignored : QSizePolicy::Preferred, QSizePolicy::Fixed);
+        combos[i]->setMinimumWidth(m_compact ? kCompactComboWidthPx : 0);
+    }
+    m_optionsGrid->setColumnStretch(1, 1);
+}
+
 void CaregiverScreen::selectBowl(int bowl)
 {
-    m_bowl = (bowl % session::kBowlCount + session::kBowlCount) % session::kBowlCount;
+    m_bowl = wrappedBowl(bowl);
     m_bowls[static_cast<std::size_t>(m_bowl)]->setChecked(true);
     m_lastError.clear();
     refresh();
@@ -172,24 +231,56 @@ void CaregiverScreen::selectBowl(int bowl)
 
 void CaregiverScreen::step(int delta)
 {
-    if (m_session.state() != SessionState::Ready)
+    const std::optional<session::UserProfile> &profile = m_session.profile();
+    if (m_session.state() != SessionState::Ready || !profile)
         return;
-    selectBowl(m_bowl + delta);
+    // The next taught bowl that way: a switch user never waits on a bowl Feed refuses.
+    for (int k = 1; k <= session::kBowlCount; ++k) {
+        const int bowl = wrappedBowl(m_bowl + k * delta);
+        if (profile->bowlTaught(bowl)) {
+            selectBowl(bowl);
+            return;
+        }
+    }
 }
 
 void CaregiverScreen::feed()
 {
     const Status s = m_session.feed(m_bowl);
-    m_lastError = s ? QString() : QString::fromStdString(s.error().message);
+    m_lastError = s ? QString() : plainMoveError(s.error(), tr("Teach the poses again on the Teach screen."));
+    m_reason->setToolTip(s ? QString() : QString::fromStdString(s.error().message));
     refresh();
+}
+
+QPushButton *CaregiverScreen::primaryAction() const
+{
+    switch (m_session.state()) {
+    case SessionState::WaitingForDone: return m_done;
+    case SessionState::Paused: return m_pause;
+    case SessionState::Ready: return m_feed->isEnabled() ? m_feed : nullptr;
+    default: return nullptr;
+    }
 }
 
 void CaregiverScreen::activate()
 {
-    if (m_session.state() == SessionState::WaitingForDone)
-        m_session.done();
-    else if (m_feed->isEnabled())
-        feed();
+    if (QPushButton *primary = primaryAction())
+        primary->click();
+}
+
+void CaregiverScreen::focusPrimary()
+{
+    if (!isVisible())
+        return; // another screen is in use; showEvent() catches up
+    QPushButton *primary = primaryAction();
+    // Without an action the screen itself holds the focus, so no option reacts to a key.
+    (primary ? static_cast<QWidget *>(primary) : this)->setFocus(Qt::OtherFocusReason);
+}
+
+void CaregiverScreen::showEvent(QShowEvent *event)
+{
+    QWidget::showEvent(event);
+    focusPrimary();
 }
 
 void CaregiverScreen::togglePause()
@@ -213,9 +304,14 @@ void CaregiverScreen::editProfile()
 
 bool CaregiverScreen::eventFilter(QObject *watched, QEvent *event)
 {
-    if (event->type() == QEvent::KeyPress) {
+    const auto *widget = qobject_cast<QWidget *>(watched);
+    // A combo's open list is a window of its own: there the keys choose in the list.
+    if (event->type() == QEvent::KeyPress && widget && widget->window() == window()) {
         const auto *key = static_cast<QKeyEvent *>(event);
         if (key->modifiers() == Qt::NoModifier || key->modifiers() == Qt::KeypadModifier) {
+            // A held switch repeats; it must not press Done the moment the spoon arrives.
+            if (key->isAutoRepeat())
+                return m_switch.actionFor(key->key()) != SwitchInput::Action::None;
             if (m_switch.handleKey(key->key()))
                 return true;
         }
@@ -255,6 +351,7 @@ void CaregiverScreen::refresh()
     }
     m_speed->setEnabled(profile.has_value());
     m_dwell->setEnabled(profile.has_value());
+    focusPrimary();
 }
 
 void CaregiverScreen::showPhase(CaregiverPhase phase)

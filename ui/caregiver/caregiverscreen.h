@@ -2,6 +2,8 @@
 // The caregiver's screen (the default): a very large Feed, bowls 1-4 as large buttons,
 // progress by phase, Pause/Continue, Done at the mouth, speed and dwell in plain words, and
 // keyboard / one-switch / two-switch control. Feed is disabled with the reason in words.
+// Space / Enter (and the switches) always mean the visible primary action — Feed, Done or
+// Continue — whatever widget has the focus, and the focus moves to it at every change.
 
 #include "caregiver/switchinput.h"
 #include "session/feedingsession.h"
@@ -12,6 +14,10 @@
 
 class QButtonGroup;
 class QComboBox;
+class QGridLayout;
+class QGroupBox;
+class QHBoxLayout;
+class QVBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -32,6 +38,9 @@ public:
     QPushButton *feedButton() const { return m_feed; }
     QPushButton *doneButton() const { return m_done; }
     QPushButton *pauseButton() const { return m_pause; }
+    //! What Space, Enter and the switches press now: Feed, Done or Continue; none while the
+    //! arm moves or nothing can be done.
+    QPushButton *primaryAction() const;
     QPushButton *bowlButton(int bowl) const { return m_bowls[static_cast<std::size_t>(bowl)]; }
     QLabel *reasonLabel() const { return m_reason; }
     QProgressBar *progressBar() const { return m_progress; }
@@ -39,6 +48,10 @@ public:
     //! description says "now", "done" or "to come".
     QLabel *stepLabel(int index) const { return m_steps[static_cast<std::size_t>(index)]; }
     SwitchInput &switchInput() { return m_switch; }
+    //! The compact layout for short screens: smaller buttons and fonts, Pause beside Feed,
+    //! the options in one row.
+    void setCompact(bool compact);
+    bool isCompact() const { return m_compact; }
 
 signals:
     //! The caregiver changed the speed or the dwell of the current profile.
@@ -46,11 +59,15 @@ signals:
 
 protected:
     bool eventFilter(QObject *watched, QEvent *event) override;
+    void showEvent(QShowEvent *event) override;
 
 private:
     QWidget *buildOptions();
+    //! Sizes and fonts of the large (false) or compact (true) layout.
+    void applySizes();
     void feed();
     void activate();
+    void focusPrimary();
     void step(int delta);
     void togglePause();
     void editProfile();
@@ -72,6 +89,12 @@ private:
     QComboBox *m_dwell = nullptr;
     QComboBox *m_controls = nullptr;
     QString m_lastError;
+    bool m_compact = false;
+    QHBoxLayout *m_feedRow = nullptr;
+    QVBoxLayout *m_layout = nullptr;
+    QGroupBox *m_options = nullptr;
+    QGridLayout *m_optionsGrid = nullptr;
+    std::array<QLabel *, 3> m_optionLabels{};
 };
 
 } // namespace spoonbot
