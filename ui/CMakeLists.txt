@@ -5,7 +5,6 @@ set(spoonbot_ui_shell_sources
     mainwindow.cpp mainwindow.h
     messageline.cpp messageline.h
     plainwords.cpp plainwords.h
-    savefailure.cpp savefailure.h
     stopbar.cpp stopbar.h
     stopguard.cpp stopguard.h
     caregiver/caregiverscreen.cpp caregiver/caregiverscreen.h

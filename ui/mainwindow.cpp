@@ -6,7 +6,6 @@
 #include "kinematics/fksolverdh.h"
 #include "link/portdiscovery.h"
 #include "plainwords.h"
-#include "savefailure.h"
 #include "settings/settingsscreen.h"
 #include "stopbar.h"
 #include "teach/teachscreen.h"

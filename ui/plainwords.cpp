@@ -58,4 +58,14 @@ QString plainMoveError(const Error &error, const QString &hint)
     return hint.isEmpty() ? text : tr("%1 %2").arg(text, hint);
 }
 
+QString plainSaveReason(const Error &error)
+{
+    if (error.code == ErrorCode::DiskFull)
+        return tr("the disk is full");
+    QString reason = QString::fromStdString(error.message);
+    if (reason.endsWith(QLatin1Char('.')))
+        reason.chop(1);
+    return reason;
+}
+
 } // namespace spoonbot

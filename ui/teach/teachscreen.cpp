@@ -3,7 +3,6 @@
 #include "kinematics/fksolverdh.h"
 #include "messageline.h"
 #include "plainwords.h"
-#include "savefailure.h"
 #include "session/teachmath.h"
 #include "teach/jogpanel.h"
 #include "teach/profilebar.h"
