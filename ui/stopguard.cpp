@@ -70,16 +70,17 @@ void StopGuard::showCover(bool blocked)
 
 bool StopGuard::eventFilter(QObject *watched, QEvent *event)
 {
-    const QWindow *stopWindow = m_stop ? m_stop->window()->windowHandle() : nullptr;
+    // Every event of the application passes here: only a few types look further.
+    const auto isStopWindow = [this, watched] { return m_stop && watched == m_stop->window()->windowHandle(); };
     switch (event->type()) {
     case QEvent::WindowBlocked:
     case QEvent::WindowUnblocked:
-        if (watched == stopWindow)
+        if (isStopWindow())
             showCover(event->type() == QEvent::WindowBlocked);
         break;
     case QEvent::Move:
     case QEvent::Resize:
-        if (m_cover->isVisible() && watched == stopWindow)
+        if (m_cover->isVisible() && isStopWindow())
             m_cover->setGeometry(stopRect());
         break;
     case QEvent::MouseButtonPress:
