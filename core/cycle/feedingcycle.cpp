@@ -12,6 +12,8 @@ namespace {
 
 //! Jerk limit of the approach and retreat lines per unit of their acceleration limit [1/s].
 constexpr double kApproachJerkPerAccel = 10.0;
+//! A way back shorter than this [mm] needs no line: the spoon is already clear.
+constexpr double kMinBackLineMm = 0.5;
 //! Samples per segment when measuring the tip speed and acceleration of a joint leg.
 constexpr int kTipSamples = 24;
 //! Share of g sin(max spill angle) a carrying leg may accelerate the tip with.
@@ -88,6 +90,12 @@ Result<JointPlan> slowed(const JointPlan &leg, ViaInput in, double k)
     return out;
 }
 
+//! Tip limits of the approach and retreat lines (and of the way back after a stop).
+PathLimits approachLimits(const CycleParameters &p)
+{
+    return PathLimits{p.approachSpeedMmS, p.approachAccelMmS2, p.approachAccelMmS2 * kApproachJerkPerAccel};
+}
+
 Error prefixed(const char *what, const Error &e)
 {
     return Error{e.code, std::string(what) + ": " + e.message, e.joint};
@@ -147,6 +155,15 @@ Eigen::Vector3d heading(const SpoonPose &pose)
 bool isCarryingPhase(const std::string &phase)
 {
     return phase == "lift" || phase == "transit" || phase == "approach" || phase == "dwell";
+}
+
+StopPlace stopPlaceOf(const std::string &phase)
+{
+    if (phase == "dip" || phase == "scoop" || phase == "lift")
+        return StopPlace::InBowl;
+    if (phase == "approach" || phase == "dwell" || phase == "retreat")
+        return StopPlace::OnApproach;
+    return StopPlace::Free;
 }
 
 FeedingCyclePlanner::FeedingCyclePlanner(const RobotModel &model)
@@ -225,10 +242,10 @@ Status FeedingCyclePlanner::joints(JointPlan &plan, const char *phase, const Joi
     return Done{};
 }
 
-Result<FeedingPlan> FeedingCyclePlanner::plan(const FeedingPoses &poses, const CycleParameters &p)
+Status FeedingCyclePlanner::prepare(const FeedingPoses &poses, const CycleParameters &p)
 {
     if (Status valid = validate(poses, p); !valid)
-        return valid.error();
+        return valid;
     const SpeedSettings speed = speedSettings(p.preset);
     m_scaledLimits = m_model.limits;
     for (JointLimits &l : m_scaledLimits) {
@@ -237,40 +254,60 @@ Result<FeedingPlan> FeedingCyclePlanner::plan(const FeedingPoses &poses, const C
         l.maxJerkDegS3 *= speed.jointLimitFraction;
     }
     m_lines.setJointLimits(m_scaledLimits);
-    const PathLimits approachLimits{p.approachSpeedMmS, p.approachAccelMmS2, p.approachAccelMmS2 * kApproachJerkPerAccel};
+    return Done{};
+}
+
+Result<FeedingCyclePlanner::Targets> FeedingCyclePlanner::targets(const FeedingPoses &poses, const CycleParameters &p)
+{
     const BowlPose &bowl = poses.bowls[static_cast<std::size_t>(p.bowl)];
     const FkSolverDh &fk = m_lines.ik().fk();
-
+    Targets t;
     Result<JointVector> home = resolve(poses.home, "home", m_model.homeDeg);
     if (!home)
         return home.error();
+    t.homeDeg = *home;
     Result<JointVector> bowlTaught = resolve(bowl.above, "bowl", *home);
     if (!bowlTaught)
         return bowlTaught.error();
     Result<JointVector> above = level(*bowlTaught, "bowl");
     if (!above)
         return above.error();
-    m_aboveBowlDeg = *above;
+    t.aboveDeg = *above;
     Result<JointVector> mouthTaught = resolve(poses.mouth, "mouth", *above);
     if (!mouthTaught)
         return mouthTaught.error();
     Result<JointVector> mouth = level(*mouthTaught, "mouth");
     if (!mouth)
         return mouth.error();
-    const SpoonPose mouthPose = fk.jntToSpoon(*mouth);
-    const Eigen::Vector3d approachMm = mouthPose.tipMm - p.approachDistanceMm * heading(mouthPose);
+    t.mouthPose = fk.jntToSpoon(*mouth);
+    t.approachMm = t.mouthPose.tipMm - p.approachDistanceMm * heading(t.mouthPose);
     Result<JointVector> approachStart =
-        m_lines.ik().cartToJnt(SpoonTarget{approachMm, mouthPose.pitchDeg}, *mouth);
+        m_lines.ik().cartToJnt(SpoonTarget{t.approachMm, t.mouthPose.pitchDeg}, *mouth);
     if (!approachStart)
         return prefixed("approach start", approachStart.error());
+    t.approachStartDeg = *approachStart;
+    return t;
+}
+
+Result<FeedingPlan> FeedingCyclePlanner::plan(const FeedingPoses &poses, const CycleParameters &p)
+{
+    if (Status ready = prepare(poses, p); !ready)
+        return ready.error();
+    Result<Targets> t = targets(poses, p);
+    if (!t)
+        return t.error();
+    const SpeedSettings speed = speedSettings(p.preset);
+    const PathLimits approach = approachLimits(p);
+    const BowlPose &bowl = poses.bowls[static_cast<std::size_t>(p.bowl)];
+    m_aboveBowlDeg = t->aboveDeg;
 
     FeedingPlan out;
     JointPlan &plan = out.plan;
-    if (Status s = joints(plan, "to_bowl", *home, *above, p); !s)
+    if (Status s = joints(plan, "to_bowl", t->homeDeg, t->aboveDeg, p); !s)
         return s.error();
-    JointVector q = *above;
+    JointVector q = t->aboveDeg;
     const Eigen::Vector3d down(0.0, 0.0, -bowl.dipDepthMm);
-    const SpoonPose abovePose = fk.jntToSpoon(*above);
+    const SpoonPose abovePose = m_lines.ik().fk().jntToSpoon(t->aboveDeg);
     if (bowl.dipDepthMm > 0.0) {
         if (Status s = line(plan, "dip", q, abovePose.tipMm + down, p.profile, speed.bowlPath, q); !s)
             return s.error();
@@ -284,16 +321,16 @@ Result<FeedingPlan> FeedingCyclePlanner::plan(const FeedingPoses &poses, const C
         if (Status s = line(plan, "lift", q, scoopEndMm - down, p.profile, speed.bowlPath, q); !s)
             return s.error();
     }
-    if (Status s = joints(plan, "transit", q, *approachStart, p); !s)
+    if (Status s = joints(plan, "transit", q, t->approachStartDeg, p); !s)
         return s.error();
-    if (Status s = line(plan, "approach", *approachStart, mouthPose.tipMm, p.profile, approachLimits, q); !s)
+    if (Status s = line(plan, "approach", t->approachStartDeg, t->mouthPose.tipMm, p.profile, approach, q); !s)
         return s.error();
 
     JointPlan retreat;
     JointVector back = q;
-    if (Status s = line(retreat, "retreat", q, approachMm, p.profile, approachLimits, back); !s)
+    if (Status s = line(retreat, "retreat", q, t->approachMm, p.profile, approach, back); !s)
         return s.error();
-    if (Status s = joints(retreat, "return", back, *home, p); !s)
+    if (Status s = joints(retreat, "return", back, t->homeDeg, p); !s)
         return s.error();
     if (p.dwellS > 0.0) {
         plan.append("dwell", HoldPiece(q, p.dwellS), true);
@@ -301,6 +338,33 @@ Result<FeedingPlan> FeedingCyclePlanner::plan(const FeedingPoses &poses, const C
     } else {
         out.afterContinue = std::move(retreat);
     }
+    return out;
+}
+
+Result<JointPlan> FeedingCyclePlanner::planBack(const FeedingPoses &poses, const CycleParameters &p,
+                                                const JointVector &fromDeg, StopPlace place)
+{
+    if (Status ready = prepare(poses, p); !ready)
+        return ready.error();
+    Result<Targets> t = targets(poses, p);
+    if (!t)
+        return t.error();
+    const Eigen::Vector3d tipMm = m_lines.ik().fk().jntToSpoon(fromDeg).tipMm;
+    JointPlan out;
+    JointVector q = fromDeg;
+    if (place != StopPlace::Free) {
+        // Out the way the spoon came: up out of the food, or back along the approach line.
+        const double aboveZMm = m_lines.ik().fk().jntToSpoon(t->aboveDeg).tipMm.z();
+        const bool inBowl = place == StopPlace::InBowl;
+        const Eigen::Vector3d clearMm = inBowl ? Eigen::Vector3d(tipMm.x(), tipMm.y(), aboveZMm) : t->approachMm;
+        if ((clearMm - tipMm).norm() > kMinBackLineMm) {
+            const char *phase = inBowl ? "lift" : "retreat";
+            if (Status s = line(out, phase, fromDeg, clearMm, p.profile, approachLimits(p), q); !s)
+                return s.error();
+        }
+    }
+    if (Status s = joints(out, "return", q, t->homeDeg, p); !s)
+        return s.error();
     return out;
 }
 

@@ -37,6 +37,14 @@ struct FeedingPlan
 //! Phases whose spoon carries food (tilt and spill matter): lift, transit, approach, dwell.
 bool isCarryingPhase(const std::string &phase);
 
+//! Where a stop in a phase leaves the spoon, for the way back.
+enum class StopPlace {
+    Free,       //!< to_home, to_bowl, transit, return: in free space
+    InBowl,     //!< dip, scoop, lift: in the food
+    OnApproach, //!< approach, dwell, retreat: on the approach line or at the mouth
+};
+StopPlace stopPlaceOf(const std::string &phase);
+
 class FeedingCyclePlanner
 {
 public:
@@ -45,10 +53,29 @@ public:
     //! Validates, then plans; errors name the phase or pose and the reason.
     Result<FeedingPlan> plan(const FeedingPoses &poses, const CycleParameters &parameters);
 
+    //! The way home after a stop at `fromDeg` [deg] in `place`: first out the way the spoon
+    //! came, slowly (approach limits) — straight up to the height above the bowl ("lift"), or
+    //! back along the approach line to its start ("retreat") — then the joint leg home
+    //! ("return"). From Free only that leg. Checked like plan().
+    Result<JointPlan> planBack(const FeedingPoses &poses, const CycleParameters &parameters,
+                               const JointVector &fromDeg, StopPlace place);
+
     //! The bowl pose solved level (the start of the dip) [deg], from the last plan().
     const JointVector &lastAboveBowlDeg() const { return m_aboveBowlDeg; }
 
 private:
+    //! The cycle's poses solved: home, above the bowl (level), the mouth and the approach start.
+    struct Targets
+    {
+        JointVector homeDeg = JointVector::Zero();          //!< [deg]
+        JointVector aboveDeg = JointVector::Zero();         //!< [deg] level, start of the dip
+        JointVector approachStartDeg = JointVector::Zero(); //!< [deg]
+        SpoonPose mouthPose;                                //!< level
+        Eigen::Vector3d approachMm = Eigen::Vector3d::Zero(); //!< [mm] tip at the approach start
+    };
+    //! Validates and scales the joint limits for `parameters`.
+    Status prepare(const FeedingPoses &poses, const CycleParameters &parameters);
+    Result<Targets> targets(const FeedingPoses &poses, const CycleParameters &parameters);
     Result<JointVector> resolve(const TaughtPose &pose, const char *name, const JointVector &seedDeg);
     Result<JointVector> level(const JointVector &taughtDeg, const char *name);
     Status line(JointPlan &plan, const char *phase, const JointVector &startDeg, const Eigen::Vector3d &goalMm,

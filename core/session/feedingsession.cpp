@@ -6,6 +6,15 @@
 
 namespace spoonbot::session {
 
+namespace {
+
+bool atPose(const JointVector &aDeg, const JointVector &bDeg)
+{
+    return (aDeg - bDeg).cwiseAbs().maxCoeff() <= kAtPoseToleranceDeg;
+}
+
+} // namespace
+
 FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, QObject *parent)
     : QObject(parent)
     , m_link(link)
@@ -25,6 +34,7 @@ FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, Q
         m_afterContinue.reset();
         m_heldDeg.reset();
         m_queuedTargetDeg.reset();
+        m_stoppedAt.reset(); // where it is now is unknown; Feed's gentle way home starts over
         updateState();
     });
     updateState();
@@ -55,6 +65,8 @@ QString FeedingSession::feedBlockedReason(int bowl) const
     case SessionState::WaitingForDone: return tr("Press Done first: the spoon is at the mouth.");
     case SessionState::Ready: break;
     }
+    if (m_stoppedAt)
+        return tr("The spoon did not get back home after the stop. Take the spoon back or send it home first.");
     if (!m_profile)
         return tr("Choose or create a user profile on the Teach screen.");
     QStringList missing;
@@ -114,26 +126,54 @@ Status FeedingSession::feed(int bowl)
     JointPlan whole;
     const JointVector startDeg = holdingDeg();
     const JointVector homeDeg = *m_profile->homeDeg;
-    if ((startDeg - homeDeg).cwiseAbs().maxCoeff() > kAtPoseToleranceDeg) {
+    if (!atPose(startDeg, homeDeg)) {
         Result<Trajectory> toHome = gentleMove(startDeg, homeDeg);
         if (!toHome)
             return toHome.error();
         whole.append("to_home", std::move(toHome).value());
     }
     whole.append(cycle->plan);
-    m_afterContinue = cycle->afterContinue;
+    m_cycleBowl = bowl;
+    return start(std::move(whole), cycle->afterContinue, Activity::Feeding);
+}
+
+Status FeedingSession::start(JointPlan plan, const std::optional<JointPlan> &afterContinue, Activity activity)
+{
+    m_afterContinue = afterContinue;
     m_cycleOffsetS = 0.0;
-    m_cycleTotalS = whole.durationS() + (m_afterContinue ? m_afterContinue->durationS() : 0.0);
-    if (Status s = run(whole, Activity::Feeding); !s) {
+    m_cycleTotalS = plan.durationS() + (m_afterContinue ? m_afterContinue->durationS() : 0.0);
+    if (Status s = run(plan, activity); !s) {
         m_afterContinue.reset();
         return s;
     }
-    m_cyclePlan = std::move(whole);
+    m_cyclePlan = std::move(plan);
+    m_plannerPhase = m_cyclePlan.segments().front().phase; // until the firmware reports one
     emit cycleStarted();
     m_progress = 0.0;
     emit progressChanged(m_progress);
-    setPhase(CaregiverPhase::ToBowl);
+    setPhase(caregiverPhaseOf(m_cyclePlan.segments().front().phase));
     return Done{};
+}
+
+Status FeedingSession::takeSpoonBack() { return wayBack(m_stoppedAt.value_or(StopPlace::Free)); }
+
+Status FeedingSession::goHome() { return wayBack(StopPlace::Free); }
+
+Status FeedingSession::wayBack(StopPlace place)
+{
+    if (m_state != SessionState::Ready)
+        return Error{ErrorCode::Infeasible, feedBlockedReason(m_cycleBowl).toStdString()};
+    if (!m_stoppedAt || !m_profile)
+        return Error{ErrorCode::Infeasible, tr("There is nothing to bring back: the spoon is home.").toStdString()};
+    Result<CycleRequest> request = toCycleRequest(*m_profile, m_cycleBowl);
+    if (!request)
+        return request.error();
+    CycleParameters parameters = request->parameters;
+    parameters.preset = SpeedPreset::Gentle; // after a stop, slow and calm
+    Result<JointPlan> back = m_planner->planBack(request->poses, parameters, holdingDeg(), place);
+    if (!back)
+        return back.error();
+    return start(std::move(back).value(), std::nullopt, Activity::Returning);
 }
 
 Status FeedingSession::run(const JointPlan &plan, Activity activity)
@@ -170,6 +210,9 @@ void FeedingSession::resume() { m_link.resume(); }
 
 void FeedingSession::latchStop()
 {
+    // A cycle (or a way back) stopped on its way: the spoon must be brought back first.
+    if (m_waitingForDone || m_activity == Activity::Feeding || m_activity == Activity::Returning)
+        m_stoppedAt = stopPlaceOf(m_plannerPhase);
     m_stopLatched = true;
     m_activity = Activity::None;
     m_waitingForDone = false;
@@ -187,6 +230,8 @@ void FeedingSession::stop()
 
 void FeedingSession::clearStop()
 {
+    if (m_stoppedAt && m_profile && m_profile->homeDeg && atPose(holdingDeg(), *m_profile->homeDeg))
+        m_stoppedAt.reset(); // stopped before it left home
     m_stopLatched = false;
     m_link.clearFault();
     setPhase(CaregiverPhase::None);
@@ -227,7 +272,8 @@ void FeedingSession::onProgress(double executedS, double /*durationS*/, const QS
         m_progress = std::clamp((m_cycleOffsetS + executedS) / m_cycleTotalS, 0.0, 1.0);
         emit progressChanged(m_progress);
     }
-    if (const CaregiverPhase p = caregiverPhaseOf(phase.toStdString()); p != CaregiverPhase::None)
+    m_plannerPhase = phase.toStdString();
+    if (const CaregiverPhase p = caregiverPhaseOf(m_plannerPhase); p != CaregiverPhase::None)
         setPhase(p);
 }
 
@@ -258,6 +304,7 @@ void FeedingSession::onFinished()
 
 void FeedingSession::endCycle()
 {
+    m_stoppedAt.reset();
     m_progress = 1.0;
     emit progressChanged(m_progress);
     setPhase(CaregiverPhase::Done);

@@ -2,7 +2,9 @@
 // One feeding session on the robot link: plans a whole cycle from the current user's taught
 // poses and runs it, reports the caregiver's phase and progress, waits at the mouth for
 // Done when the dwell is 0, moves the arm gently for teaching, and latches STOP until the
-// caregiver clears it. Widget-free; the screens only call it and listen.
+// caregiver clears it. After a stop on the way, the spoon is brought back (takeSpoonBack,
+// goHome: planned by the cycle planner, run like Feed) before Feed is offered again.
+// Widget-free; the screens only call it and listen.
 
 #include "common/error.h"
 #include "cycle/feedingcycle.h"
@@ -58,6 +60,14 @@ public:
     //! Stops at once and latches, whatever the link's state, until clearStop().
     void stop();
     void clearStop();
+    //! True after a STOP left a cycle on its way (bowl, transit, mouth) until the spoon is
+    //! home again; meanwhile Feed is refused and these two are offered.
+    bool needsWayBack() const { return m_stoppedAt.has_value(); }
+    //! Slowly out the way the spoon came (up out of the bowl, or back along the approach
+    //! line from the mouth), then home; the cycle's steps and progress show it.
+    Status takeSpoonBack();
+    //! Slowly straight home from where it stopped.
+    Status goHome();
     //! Moves gently (kTeachSpeedFraction of the limits) to `targetDeg`. While a teach move
     //! runs, the newest target is queued and follows it.
     Status moveTo(const JointVector &targetDeg);
@@ -96,6 +106,9 @@ private:
     enum class Activity { None, Feeding, Returning, Teaching };
 
     Result<Trajectory> gentleMove(const JointVector &fromDeg, const JointVector &toDeg) const;
+    //! Runs a cycle-like plan (feed or a way back): progress, phases, cycleStarted().
+    Status start(JointPlan plan, const std::optional<JointPlan> &afterContinue, Activity activity);
+    Status wayBack(StopPlace place);
     Status run(const JointPlan &plan, Activity activity);
     void onProgress(double executedS, double durationS, const QString &phase);
     void onFinished();
@@ -117,6 +130,9 @@ private:
     QString m_faultReason;
     JointPlan m_cyclePlan;
     std::optional<JointPlan> m_afterContinue;
+    int m_cycleBowl = 0;          //!< 0-based bowl of the last cycle
+    std::string m_plannerPhase;   //!< planner phase of the last setpoint played ("dip", ...)
+    std::optional<StopPlace> m_stoppedAt; //!< where a stop left the cycle; empty = home
     double m_cycleOffsetS = 0.0;  //!< [s] of the cycle before the running plan
     double m_cycleTotalS = 0.0;   //!< [s] whole cycle
     std::optional<JointVector> m_planEndDeg;    //!< [deg] where the running plan ends

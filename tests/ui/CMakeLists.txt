@@ -11,6 +11,8 @@ spoonbot_add_qtest(NAME tst_stopanywhere SOURCES tst_stopanywhere.cpp guibench.h
 target_compile_definitions(tst_stopanywhere PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spoonbot_add_qtest(NAME tst_primaryaction SOURCES tst_primaryaction.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 target_compile_definitions(tst_primaryaction PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spoonbot_add_qtest(NAME tst_recovery SOURCES tst_recovery.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
+target_compile_definitions(tst_recovery PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # engineering screen (UI-2)
 spoonbot_add_qtest(NAME tst_engineering SOURCES tst_engineering.cpp LIBS spoonbot::ui Qt6::Svg LABELS ui)

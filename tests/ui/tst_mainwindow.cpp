@@ -164,8 +164,8 @@ private slots:
         QCOMPARE(bench.context.session().state(), session::SessionState::Stopped);
 
         QTest::mouseClick(bar->clearButton(), Qt::LeftButton);
-        QVERIFY(bench.runUntil([&] { return screen->feedButton()->isEnabled(); }, 2000));
-        QCOMPARE(bench.context.session().state(), session::SessionState::Ready);
+        QVERIFY(bench.runUntil([&] { return bench.context.session().state() == session::SessionState::Ready; }, 2000));
+        QVERIFY(!screen->feedButton()->isVisible()); // the way back comes first (tst_recovery)
         QVERIFY(!bar->clearButton()->isVisible());
         QVERIFY(maxDistanceDeg(bench.robot->actualDeg(), held) < 0.01); // clearing does not move it
     }

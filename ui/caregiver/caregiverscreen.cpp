@@ -75,6 +75,7 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     auto *feedRow = new QHBoxLayout;
     feedRow->addWidget(m_feed, 2);
     feedRow->addWidget(m_done, 1);
+    buildWayBack(feedRow);
 
     m_reason = new QLabel(this);
     m_reason->setAccessibleName(tr("Why Feed is not available"));
@@ -128,6 +129,31 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
         child->installEventFilter(this);
     selectBowl(0);
     showPhase(m_session.phase());
+}
+
+void CaregiverScreen::buildWayBack(QHBoxLayout *row)
+{
+    // Offered instead of Feed after a stop left the spoon on its way (at the bowl, in
+    // transit, at the mouth), until it is home again.
+    const auto wayBackButton = [this, row](const QString &text, const QString &tip, int stretch,
+                                           Status (session::FeedingSession::*how)()) {
+        auto *button = new QPushButton(text, this);
+        button->setAccessibleName(text);
+        button->setToolTip(tip);
+        button->setMinimumHeight(kFeedHeightPx);
+        button->setFont(scaled(font(), 2.4, true));
+        button->setVisible(false);
+        row->addWidget(button, stretch);
+        connect(button, &QPushButton::clicked, this, [this, how] {
+            showOutcome((m_session.*how)(), tr("The spoon could not be brought back: %1"));
+        });
+        return button;
+    };
+    m_takeBack = wayBackButton(tr("Take the spoon back"),
+                               tr("Slowly out the way it came, then home (Space or Enter)"), 2,
+                               &session::FeedingSession::takeSpoonBack);
+    m_goHome = wayBackButton(tr("Go home"), tr("Slowly straight home from where it stopped"), 1,
+                             &session::FeedingSession::goHome);
 }
 
 QWidget *CaregiverScreen::buildOptions()
@@ -188,10 +214,11 @@ void CaregiverScreen::step(int delta)
     }
 }
 
-void CaregiverScreen::feed()
+void CaregiverScreen::feed() { showOutcome(m_session.feed(m_bowl), tr("Feed could not start: %1")); }
+
+void CaregiverScreen::showOutcome(const Status &status, const QString &failedText)
 {
-    const Status s = m_session.feed(m_bowl);
-    m_lastError = s ? QString() : QString::fromStdString(s.error().message);
+    m_lastError = status ? QString() : failedText.arg(QString::fromStdString(status.error().message));
     refresh();
 }
 
@@ -200,7 +227,10 @@ QPushButton *CaregiverScreen::primaryAction() const
     switch (m_session.state()) {
     case SessionState::WaitingForDone: return m_done;
     case SessionState::Paused: return m_pause;
-    case SessionState::Ready: return m_feed->isEnabled() ? m_feed : nullptr;
+    case SessionState::Ready:
+        if (m_session.needsWayBack())
+            return m_takeBack;
+        return m_feed->isEnabled() ? m_feed : nullptr;
     default: return nullptr;
     }
 }
@@ -269,7 +299,7 @@ void CaregiverScreen::refresh()
     const QString reason = m_session.feedBlockedReason(m_bowl);
     m_feed->setEnabled(reason.isEmpty());
     if (!m_lastError.isEmpty())
-        m_reason->setText(tr("Feed could not start: %1").arg(m_lastError));
+        m_reason->setText(m_lastError);
     else if (state == SessionState::WaitingForDone)
         m_reason->setText(tr("The spoon is at the mouth. Press Done when the person has eaten."));
     else if (!reason.isEmpty())
@@ -283,6 +313,10 @@ void CaregiverScreen::refresh()
         button->setText(taught ? tr("Bowl %1").arg(b + 1) : tr("Bowl %1\n(not taught)").arg(b + 1));
     }
     m_done->setVisible(state == SessionState::WaitingForDone);
+    const bool wayBack = state == SessionState::Ready && m_session.needsWayBack();
+    m_feed->setVisible(!wayBack);
+    m_takeBack->setVisible(wayBack);
+    m_goHome->setVisible(wayBack);
     m_pause->setEnabled(state == SessionState::Moving || state == SessionState::Paused);
     m_pause->setText(state == SessionState::Paused ? tr("Continue") : tr("Pause"));
     m_switch.setScanning(state == SessionState::Ready);

@@ -2,8 +2,9 @@
 // The caregiver's screen (the default): a very large Feed, bowls 1-4 as large buttons,
 // progress by phase, Pause/Continue, Done at the mouth, speed and dwell in plain words, and
 // keyboard / one-switch / two-switch control. Feed is disabled with the reason in words.
-// Space / Enter (and the switches) always mean the visible primary action — Feed, Done or
-// Continue — whatever widget has the focus, and the focus moves to it at every change.
+// Space / Enter (and the switches) always mean the visible primary action — Feed, Done,
+// Continue or Take the spoon back — whatever widget has the focus, and the focus moves to it
+// at every change. After a stop on the way, Take the spoon back and Go home replace Feed.
 
 #include "caregiver/switchinput.h"
 #include "session/feedingsession.h"
@@ -14,6 +15,7 @@
 
 class QButtonGroup;
 class QComboBox;
+class QHBoxLayout;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -34,8 +36,8 @@ public:
     QPushButton *feedButton() const { return m_feed; }
     QPushButton *doneButton() const { return m_done; }
     QPushButton *pauseButton() const { return m_pause; }
-    //! What Space, Enter and the switches press now: Feed, Done or Continue; none while the
-    //! arm moves or nothing can be done.
+    //! What Space, Enter and the switches press now: Feed, Done, Continue or Take the spoon
+    //! back; none while the arm moves or nothing can be done.
     QPushButton *primaryAction() const;
     QPushButton *bowlButton(int bowl) const { return m_bowls[static_cast<std::size_t>(bowl)]; }
     QLabel *reasonLabel() const { return m_reason; }
@@ -55,7 +57,10 @@ protected:
 
 private:
     QWidget *buildOptions();
+    void buildWayBack(QHBoxLayout *row);
     void feed();
+    //! Shows `failedText` (with %1 = the reason) if `status` failed, else clears it.
+    void showOutcome(const Status &status, const QString &failedText);
     void activate();
     void focusPrimary();
     void step(int delta);
@@ -72,13 +77,15 @@ private:
     QPushButton *m_feed = nullptr;
     QPushButton *m_done = nullptr;
     QPushButton *m_pause = nullptr;
+    QPushButton *m_takeBack = nullptr;
+    QPushButton *m_goHome = nullptr;
     QLabel *m_reason = nullptr;
     std::array<QLabel *, 5> m_steps{};
     QProgressBar *m_progress = nullptr;
     QComboBox *m_speed = nullptr;
     QComboBox *m_dwell = nullptr;
     QComboBox *m_controls = nullptr;
-    QString m_lastError;
+    QString m_lastError; //!< why the last action failed, in full; empty = it did not
 };
 
 } // namespace spoonbot

@@ -1,5 +1,6 @@
 // FeedingSession on the simulated robot, stepped on an emulated clock: a whole cycle with
-// its phases in order, waiting for Done, Feed's plain reasons, STOP latching, teach moves.
+// its phases in order, waiting for Done, Feed's plain reasons, STOP latching and the way home
+// after it, teach moves.
 
 #include "common/testmain.h"
 #include "core/link/simbench.h"
@@ -135,10 +136,17 @@ private slots:
 
         session.clearStop();
         QVERIFY(bench.runUntil([&] { return session.state() == SessionState::Ready; }, 2000));
-        // From where it stopped, the next cycle first returns home gently, then feeds.
+        // Feed waits until the spoon is brought home; then the next cycle starts there.
+        QVERIFY(session.needsWayBack());
+        QVERIFY(session.feedBlockedReason(0).startsWith(QStringLiteral("The spoon did not get back home")));
+        QVERIFY(!session.feed(0).ok());
         QSignalSpy finished(&session, &FeedingSession::cycleFinished);
+        QVERIFY(session.goHome().ok());
+        QCOMPARE(session.cyclePlan().segments().front().phase, std::string("return"));
+        QVERIFY(bench.runUntil([&] { return finished.count() == 1; }, kCycleBudgetMs));
+        QVERIFY(!session.needsWayBack());
         QVERIFY(session.feed(0).ok());
-        QCOMPARE(session.cyclePlan().segments().front().phase, std::string("to_home"));
+        QCOMPARE(session.cyclePlan().segments().front().phase, std::string("to_bowl"));
         QVERIFY(bench.runUntil([&] { return session.state() == SessionState::WaitingForDone; }, kCycleBudgetMs));
     }
 
