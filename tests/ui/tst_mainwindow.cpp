@@ -18,6 +18,7 @@
 #include "view3d/armview3d.h"
 #include "view3d/playbackbar.h"
 
+#include <QAbstractItemView>
 #include <QComboBox>
 #include <QDialog>
 #include <QFile>
@@ -297,11 +298,13 @@ private slots:
         for (QComboBox *combo : bench.window->caregiver()->findChildren<QComboBox *>())
             speed = combo->accessibleName() == QLatin1String("Speed") ? combo : speed;
         QVERIFY(speed);
-        speed->setFocus();
         {
             const test::FileSizeLimit fullDisk(64); // a profile file is ~2 KiB
             QVERIFY(fullDisk.active());
-            QTest::keyClick(speed, Qt::Key_Down);
+            // Arrow keys on the Feed screen choose bowls; a speed is chosen from the open list.
+            speed->showPopup();
+            QTest::keyClick(speed->view(), Qt::Key_Down);
+            QTest::keyClick(speed->view(), Qt::Key_Return);
         }
         QCOMPARE(bench.window->stopBar()->profileText(), QStringLiteral("Dora (not saved: the disk is full)"));
         QVERIFY(file.open(QIODevice::ReadOnly));

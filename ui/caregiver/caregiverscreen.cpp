@@ -141,9 +141,7 @@ void CaregiverScreen::buildWayBack(QHBoxLayout *row)
         auto *button = new QPushButton(text, this);
         button->setAccessibleName(text);
         button->setToolTip(tip);
-        button->setMinimumHeight(kFeedHeightPx);
-        button->setFont(scaled(font(), 2.4, true));
-        button->setVisible(false);
+        button->setVisible(false); // sized with Feed and Done by applySizes()
         row->addWidget(button, stretch);
         connect(button, &QPushButton::clicked, this, [this, how] {
             showOutcome((m_session.*how)(), tr("The spoon could not be brought back. %1"));
@@ -208,7 +206,7 @@ void CaregiverScreen::applySizes()
         bowl->setMinimumHeight(z.bowlPx);
         bowl->setFont(scaled(font(), z.bowlFont, true));
     }
-    for (QPushButton *big : {m_feed, m_done}) {
+    for (QPushButton *big : {m_feed, m_done, m_takeBack, m_goHome}) {
         big->setMinimumHeight(z.feedPx);
         big->setFont(scaled(font(), z.feedFont, true));
     }
