@@ -4,7 +4,6 @@ namespace spoonbot::cli {
 
 namespace {
 
-
 //! Options override the poses file's parameters.
 Status applyOptions(const QCommandLineParser &parser, CycleParameters &p)
 {
@@ -29,9 +28,12 @@ Status applyOptions(const QCommandLineParser &parser, CycleParameters &p)
     }
     if (parser.isSet(QStringLiteral("bowl"))) {
         bool ok = false;
-        p.bowl = parser.value(QStringLiteral("bowl")).toInt(&ok);
-        if (!ok)
-            return Error{ErrorCode::InvalidArgument, "--bowl is '" + text("bowl") + "'; must be a 0-based index"};
+        const int number = parser.value(QStringLiteral("bowl")).toInt(&ok);
+        if (!ok || number < 1) {
+            return Error{ErrorCode::InvalidArgument,
+                         "--bowl is '" + text("bowl") + "'; must be a bowl number, 1 or more (as on the Feed screen)"};
+        }
+        p.bowl = number - 1; // the poses file counts from 0
     }
     return Done{};
 }
@@ -41,7 +43,7 @@ Status applyOptions(const QCommandLineParser &parser, CycleParameters &p)
 void addCycleOptions(QCommandLineParser &parser, const QString &fileOption)
 {
     parser.addOption({fileOption, QStringLiteral("Poses file (JSON, schema_version 1) of the feeding cycle."), QStringLiteral("file")});
-    parser.addOption({QStringLiteral("bowl"), QStringLiteral("Bowl index, 0-based."), QStringLiteral("N")});
+    parser.addOption({QStringLiteral("bowl"), QStringLiteral("Bowl number, 1-based as on the Feed screen."), QStringLiteral("N")});
     parser.addOption({QStringLiteral("preset"), QStringLiteral("gentle|normal|fast"), QStringLiteral("name")});
     parser.addOption({QStringLiteral("mode"), QStringLiteral("stop|smooth joint legs"), QStringLiteral("mode")});
 }

@@ -251,6 +251,17 @@ private slots:
         QCOMPARE(run.exitCode, 2);
         QVERIFY2(run.err.contains(message) || QString::fromUtf8(run.out).contains(message), qPrintable(run.err));
     }
+
+    void bowlNumbersAreOneBased()
+    {
+        // The Feed screen says "Bowl 1" for the poses file's first (index 0) bowl.
+        const QString poses = QStringLiteral(SPOONBOT_SOURCE_DIR "/resources/poses/example-poses.json");
+        const Run first = runCli({QStringLiteral("cycle"), QStringLiteral("--poses"), poses, QStringLiteral("--bowl"), QStringLiteral("1")});
+        QVERIFY2(first.exitCode == 0, qPrintable(first.err));
+        const Run second = runCli({QStringLiteral("cycle"), QStringLiteral("--poses"), poses, QStringLiteral("--bowl"), QStringLiteral("2")});
+        QCOMPARE(second.exitCode, 2);
+        QVERIFY2(second.err.contains(QStringLiteral("bowl 2 does not exist; there are 1")), qPrintable(second.err));
+    }
 };
 
 SPOONBOT_TEST_MAIN_CORE(TestCli)

@@ -73,7 +73,7 @@ private slots:
         QTest::newRow("missing poses file") << QStringList{"cycle", "--poses", "/nonexistent.json()", "--format", "json"}
                                             << "cannot read";
         QTest::newRow("unknown preset") << QStringList{"cycle", "--poses", kExample, "--preset", "turbo"} << "turbo";
-        QTest::newRow("no such bowl") << QStringList{"cycle", "--poses", kExample, "--bowl", "4"} << "bowl 5 does not exist";
+        QTest::newRow("no such bowl") << QStringList{"cycle", "--poses", kExample, "--bowl", "2"} << "bowl 2 does not exist";
         QTest::newRow("via too fast") << QStringList{"via", "--waypoints", "0,90,0,0,-90;90,90,0,0,-90", "--times", "0.05"}
                                       << "velocity of joint 1";
         QTest::newRow("via outside limits") << QStringList{"via", "--waypoints", "0,90,0,0,-90;0,90,100,0,-90"}
