@@ -6,7 +6,6 @@
 #include "moveoptions.h"
 #include "options.h"
 
-
 #include <QTextStream>
 
 namespace spoonbot::cli {
@@ -19,10 +18,11 @@ int runCoeffs(const QStringList &arguments)
     parser.addOption({QStringLiteral("profile"), QStringLiteral("A polynomial profile: linear|parabolic|cubic|quintic|septic|nonic|poly:N"),
                       QStringLiteral("name"), QStringLiteral("septic")});
     addMoveOptions(parser);
+    addNoLimitsOption(parser);
     Format format = Format::Text;
     if (const auto exit = parseCommand(parser, arguments, formats, format))
         return *exit;
-    const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")));
+    const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")), jointCheckFromOptions(parser));
     if (!trajectory)
         return failInput(trajectory.error());
 

@@ -100,12 +100,13 @@ int runCompare(const QStringList &arguments)
     parser.addOption({QStringLiteral("profiles"), QStringLiteral("Comma-separated profile names."), QStringLiteral("names"),
                       QStringLiteral("parabolic,cubic,septic,nonic")});
     addMoveOptions(parser);
+    addNoLimitsOption(parser);
     Format format = Format::Text;
     if (const auto exit = parseCommand(parser, arguments, formats, format))
         return *exit;
     std::vector<Row> rows;
     for (const QString &name : parser.value(QStringLiteral("profiles")).split(QLatin1Char(','))) {
-        const auto trajectory = planFromOptions(parser, name.trimmed());
+        const auto trajectory = planFromOptions(parser, name.trimmed(), jointCheckFromOptions(parser));
         if (!trajectory)
             return failInput(trajectory.error());
         rows.push_back({QString::fromStdString(toString(trajectory->input().profile)), trajectory->durationS(),

@@ -28,7 +28,7 @@ int runCycle(const QStringList &arguments)
     const Result<PosesFile> file = posesFromOptions(parser, QStringLiteral("poses"));
     if (!file)
         return failInput(file.error());
-    const auto rate = parseNumber(parser.value(QStringLiteral("rate")), QStringLiteral("rate"), QStringLiteral("Hz"));
+    const auto rate = parseNumber(parser.value(QStringLiteral("rate")), QStringLiteral("rate"), QStringLiteral("Hz"), kRateRange);
     if (!rate)
         return failInput(rate.error());
 

@@ -16,17 +16,19 @@ int runFk(const QStringList &arguments)
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Spoon tip position [mm], rotation and pitch [deg] for joint angles [deg]."));
     parser.addOption({QStringLiteral("joints"), QStringLiteral("Five joint angles [deg]."), QStringLiteral("J1,...,J5")});
+    addNoLimitsOption(parser);
     Format format = Format::Text;
     if (const auto exit = parseCommand(parser, arguments, {QStringLiteral("text"), QStringLiteral("json")}, format))
         return *exit;
     if (!parser.isSet(QStringLiteral("joints")))
         return failInput(QStringLiteral("--joints is required (five angles in deg)"));
-    const auto joints = parseJointList(parser.value(QStringLiteral("joints")), QStringLiteral("joints"), QStringLiteral("deg"));
-    if (!joints)
-        return failInput(joints.error());
     const auto model = robotFromOptions(parser);
     if (!model)
         return failInput(model.error());
+    const auto joints = parseJointAngles(parser.value(QStringLiteral("joints")), QStringLiteral("joints"), *model,
+                                         jointCheckFromOptions(parser));
+    if (!joints)
+        return failInput(joints.error());
 
     const SpoonPose pose = FkSolverDh(*model).jntToSpoon(*joints);
     const Eigen::Matrix3d rotation = pose.T_base_tool.rotation();

@@ -53,8 +53,10 @@ int runFlash(const QStringList &arguments)
     if (flasher.isRunning())
         loop.exec();
     if (!result) {
-        err << "spoonbot-cli: " << QString::fromStdString(result.error().message) << Qt::endl;
-        return flasher.lastFailure() == link::FlashFailure::InvalidRequest ? kExitBadInput : kExitFailure;
+        // A --hex file that is missing or unreadable is bad input, like a bad port name.
+        const bool badHex = flasher.lastFailure() == link::FlashFailure::FirmwareMissing && parser.isSet(QStringLiteral("hex"));
+        err << "spoonbot-cli: " << (badHex ? "--hex: " : "") << QString::fromStdString(result.error().message) << Qt::endl;
+        return badHex || flasher.lastFailure() == link::FlashFailure::InvalidRequest ? kExitBadInput : kExitFailure;
     }
     QTextStream(stdout) << "Flashed " << request.hexPath << " to " << link::FirmwareFlasher::portPath(request.port)
                         << "; the board restarts with the new firmware." << Qt::endl;

@@ -11,6 +11,13 @@
 
 namespace spoonbot::cli {
 
+namespace {
+
+//! Spoon tip positions worth solving for: far beyond any arm of this kind [mm].
+constexpr NumberRange kPositionRangeMm{-10000.0, 10000.0};
+
+} // namespace
+
 int runIk(const QStringList &arguments)
 {
     QCommandLineParser parser;
@@ -23,24 +30,27 @@ int runIk(const QStringList &arguments)
         return *exit;
     if (!parser.isSet(QStringLiteral("position")))
         return failInput(QStringLiteral("--position is required (X,Y,Z in mm)"));
-    const auto position = parseNumberList(parser.value(QStringLiteral("position")), QStringLiteral("position"), QStringLiteral("mm"));
+    const auto position = parseNumberList(parser.value(QStringLiteral("position")), QStringLiteral("position"),
+                                          QStringLiteral("mm"), kPositionRangeMm);
     if (!position)
         return failInput(position.error());
     if (position->size() != 3)
         return failInput(QStringLiteral("--position has %1 values; must have 3 (X,Y,Z in mm)").arg(position->size()));
-    const auto pitch = parseNumber(parser.value(QStringLiteral("pitch")), QStringLiteral("pitch"), QStringLiteral("deg"));
+    const auto pitch = parseNumber(parser.value(QStringLiteral("pitch")), QStringLiteral("pitch"), QStringLiteral("deg"),
+                                   {-180.0, 180.0});
     if (!pitch)
         return failInput(pitch.error());
+    const auto model = robotFromOptions(parser);
+    if (!model)
+        return failInput(model.error());
     std::optional<JointVector> seed;
     if (parser.isSet(QStringLiteral("seed"))) {
-        const auto parsed = parseJointList(parser.value(QStringLiteral("seed")), QStringLiteral("seed"), QStringLiteral("deg"));
+        const auto parsed = parseJointAngles(parser.value(QStringLiteral("seed")), QStringLiteral("seed"), *model,
+                                             JointCheck::Robot);
         if (!parsed)
             return failInput(parsed.error());
         seed = *parsed;
     }
-    const auto model = robotFromOptions(parser);
-    if (!model)
-        return failInput(model.error());
 
     IkSolverSpoonSearch solver(*model);
     const SpoonTarget target{Eigen::Vector3d((*position)[0], (*position)[1], (*position)[2]), *pitch};

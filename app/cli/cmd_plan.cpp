@@ -20,12 +20,13 @@ const QStringList kFormats = {QStringLiteral("text"), QStringLiteral("json"), QS
 Result<std::vector<TimedJointState>> samplesFromOptions(const QCommandLineParser &parser, const Trajectory &trajectory)
 {
     if (parser.isSet(QStringLiteral("at"))) {
-        const auto times = parseNumberList(parser.value(QStringLiteral("at")), QStringLiteral("at"), QStringLiteral("s"));
+        const auto times = parseNumberList(parser.value(QStringLiteral("at")), QStringLiteral("at"), QStringLiteral("s"),
+                                           {0.0, trajectory.durationS()});
         if (!times)
             return times.error();
         return trajectory.sampleAt(*times);
     }
-    const auto rate = parseNumber(parser.value(QStringLiteral("rate")), QStringLiteral("rate"), QStringLiteral("Hz"));
+    const auto rate = parseNumber(parser.value(QStringLiteral("rate")), QStringLiteral("rate"), QStringLiteral("Hz"), kRateRange);
     if (!rate)
         return rate.error();
     return trajectory.sample(*rate);
@@ -115,11 +116,13 @@ int runPlan(const QStringList &arguments)
                       QStringLiteral("name"), QStringLiteral("septic")});
     addMoveOptions(parser);
     parser.addOption({QStringLiteral("rate"), QStringLiteral("Sampling rate [Hz] (default 50)."), QStringLiteral("Hz"), QStringLiteral("50")});
-    parser.addOption({QStringLiteral("at"), QStringLiteral("Sample at these times [s] instead."), QStringLiteral("T1,T2,...")});
+    parser.addOption({QStringLiteral("at"), QStringLiteral("Sample at these times [s], each within 0..T, instead."),
+                      QStringLiteral("T1,T2,...")});
+    addNoLimitsOption(parser);
     Format format = Format::Text;
     if (const auto exit = parseCommand(parser, arguments, kFormats, format))
         return *exit;
-    const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")));
+    const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")), jointCheckFromOptions(parser));
     if (!trajectory)
         return failInput(trajectory.error());
     const auto samples = samplesFromOptions(parser, *trajectory);

@@ -7,6 +7,7 @@
 #include "options.h"
 #include "robotoption.h"
 
+#include "cycle/planlimits.h"
 #include "link/portdiscovery.h"
 #include "link/robotlink.h"
 #include "link/transportfactory.h"
@@ -16,6 +17,7 @@
 #include <QTextStream>
 #include <QTimer>
 
+#include <cmath>
 #include <csignal>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -26,6 +28,9 @@ namespace {
 
 //! Time the parking commands (PAUSE, CLEAR) get before the port closes [ms].
 constexpr int kParkMs = 200;
+
+//! Joint speed below which a plan's end counts as at rest [deg/s].
+constexpr double kRestToleranceDegS = 1e-6;
 
 int g_signalPipe[2] = {-1, -1};
 
@@ -66,14 +71,56 @@ private:
     std::unique_ptr<QSocketNotifier> m_notifier;
 };
 
+//! What run must not stream, though a planner may make it: a plan shorter than one servo
+//! period, one that does not start and end at rest (the arm holds still before and after),
+//! or one beyond the robot's own limits (--vmax and the like change the plan, not the arm).
+Status checkRunnable(const JointPlan &plan, const RobotModel &model)
+{
+    if (plan.durationS() < kMinDurationS) {
+        return Error{ErrorCode::InvalidArgument,
+                     QStringLiteral("the plan takes %1 s; run needs at least one servo period (%2 s)")
+                         .arg(plan.durationS(), 0, 'g', 6)
+                         .arg(kMinDurationS)
+                         .toStdString()};
+    }
+    // The segments' own ends: JointPlan::at reports rest at 0 and T whatever the motion does.
+    const PlanSegment &first = plan.segments().front();
+    const PlanSegment &last = plan.segments().back();
+    for (const double tS : {0.0, plan.durationS()}) {
+        const JointVector v = tS == 0.0 ? motionAt(first.motion, 0.0).v : motionAt(last.motion, last.durationS).v;
+        for (int joint = 0; joint < kJointCount; ++joint) {
+            if (std::abs(v[joint]) <= kRestToleranceDegS)
+                continue;
+            return Error{ErrorCode::Infeasible,
+                         QStringLiteral("the plan %1 with joint %2 at %3 deg/s (t = %4 s); run needs a plan that "
+                                        "starts and ends at rest")
+                             .arg(tS == 0.0 ? QStringLiteral("starts") : QStringLiteral("ends"))
+                             .arg(joint + 1)
+                             .arg(v[joint], 0, 'g', 6)
+                             .arg(tS, 0, 'g', 6)
+                             .toStdString(),
+                         joint};
+        }
+    }
+    const std::vector<LimitViolation> violations = findLimitViolations(plan, model.limits);
+    if (!violations.empty())
+        return limitError(plan, violations.front(), "run streams only plans within the robot's limits");
+    return Done{};
+}
+
 //! The move of the options, or the feeding cycle of --cycle: its first plan ends at the mouth
-//! when the cycle waits for Done, and the second (retreat and return) follows.
+//! when the cycle waits for Done, and the second (retreat and return) follows. Each one is
+//! checked by checkRunnable.
 Result<std::vector<ExecutablePlan>> plansFromOptions(const QCommandLineParser &parser, const RobotModel &model)
 {
     if (!parser.isSet(QStringLiteral("cycle"))) {
-        const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")));
+        const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")), JointCheck::Robot);
         if (!trajectory)
             return trajectory.error();
+        JointPlan move;
+        move.append("move", *trajectory);
+        if (const Status runnable = checkRunnable(move, model); !runnable)
+            return runnable.error();
         return std::vector<ExecutablePlan>{toExecutablePlan(*trajectory)};
     }
     const Result<PosesFile> file = posesFromOptions(parser, QStringLiteral("cycle"));
@@ -82,9 +129,15 @@ Result<std::vector<ExecutablePlan>> plansFromOptions(const QCommandLineParser &p
     const Result<FeedingPlan> planned = FeedingCyclePlanner(model).plan(file->poses, file->parameters);
     if (!planned)
         return planned.error();
-    std::vector<ExecutablePlan> plans{sharedExecutablePlan(planned->plan)};
+    std::vector<const JointPlan *> parts{&planned->plan};
     if (planned->afterContinue)
-        plans.push_back(sharedExecutablePlan(*planned->afterContinue));
+        parts.push_back(&*planned->afterContinue);
+    std::vector<ExecutablePlan> plans;
+    for (const JointPlan *plan : parts) {
+        if (const Status runnable = checkRunnable(*plan, model); !runnable)
+            return runnable.error();
+        plans.push_back(sharedExecutablePlan(*plan));
+    }
     return plans;
 }
 

@@ -45,18 +45,19 @@ int runVia(const QStringList &arguments)
         return failInput(QStringLiteral("--waypoints is required"));
     const QStringList points = parser.value(QStringLiteral("waypoints")).split(QLatin1Char(';'), Qt::SkipEmptyParts);
     for (int i = 0; i < points.size(); ++i) {
-        const auto q = parseJointList(points[i], QStringLiteral("waypoints[%1]").arg(i + 1), QStringLiteral("deg"));
+        const auto q = parseJointAngles(points[i], QStringLiteral("waypoints[%1]").arg(i + 1), *model, JointCheck::Robot);
         if (!q)
             return failInput(q.error());
         in.waypointsDeg.push_back(*q);
     }
     if (parser.isSet(QStringLiteral("times"))) {
-        const auto times = parseNumberList(parser.value(QStringLiteral("times")), QStringLiteral("times"), QStringLiteral("s"));
+        const auto times = parseNumberList(parser.value(QStringLiteral("times")), QStringLiteral("times"), QStringLiteral("s"),
+                                           kDurationRange);
         if (!times)
             return failInput(times.error());
         in.durationsS = *times;
     }
-    const auto rate = parseNumber(parser.value(QStringLiteral("rate")), QStringLiteral("rate"), QStringLiteral("Hz"));
+    const auto rate = parseNumber(parser.value(QStringLiteral("rate")), QStringLiteral("rate"), QStringLiteral("Hz"), kRateRange);
     if (!rate)
         return failInput(rate.error());
 

@@ -14,23 +14,32 @@ struct JointOption
     const char *name;
     const char *unit;
     const char *help;
+    NumberRange range; //!< of each value [unit]
 };
+
+// Bounds far outside any servo arm, so only typos and absurd values meet them: a limit
+// below its minimum makes an hours-long move, one above its maximum means no limit at all.
+constexpr double kMaxVelocityDegS = 1e4;
+constexpr double kMaxAccelDegS2 = 1e6;
+constexpr double kMaxJerkDegS3 = 1e8;
+constexpr double kMaxSnapDegS4 = 1e10;
+constexpr double kMinLimit = 0.1; //!< [deg/s^k] the smallest v, a or j limit
 
 //! Five-value options: limits, then boundary conditions (BoundaryConditions' fields).
 constexpr JointOption kLimitOptions[] = {
-    {"vmax", "deg/s", "Velocity limit per joint [deg/s] (default: the robot's)."},
-    {"amax", "deg/s^2", "Acceleration limit per joint [deg/s^2] (default: the robot's)."},
-    {"jmax", "deg/s^3", "Jerk limit per joint [deg/s^3] (default: the robot's)."},
+    {"vmax", "deg/s", "Velocity limit per joint [deg/s] (default: the robot's).", {kMinLimit, kMaxVelocityDegS}},
+    {"amax", "deg/s^2", "Acceleration limit per joint [deg/s^2] (default: the robot's).", {kMinLimit, kMaxAccelDegS2}},
+    {"jmax", "deg/s^3", "Jerk limit per joint [deg/s^3] (default: the robot's).", {kMinLimit, kMaxJerkDegS3}},
 };
 constexpr JointOption kBoundaryOptions[] = {
-    {"v0", "deg/s", "Start velocity per joint [deg/s]."},
-    {"vf", "deg/s", "End velocity per joint [deg/s]."},
-    {"a0", "deg/s^2", "Start acceleration per joint [deg/s^2]."},
-    {"af", "deg/s^2", "End acceleration per joint [deg/s^2]."},
-    {"j0", "deg/s^3", "Start jerk per joint [deg/s^3]."},
-    {"jf", "deg/s^3", "End jerk per joint [deg/s^3]."},
-    {"s0", "deg/s^4", "Start snap per joint [deg/s^4]."},
-    {"sf", "deg/s^4", "End snap per joint [deg/s^4]."},
+    {"v0", "deg/s", "Start velocity per joint [deg/s].", {-kMaxVelocityDegS, kMaxVelocityDegS}},
+    {"vf", "deg/s", "End velocity per joint [deg/s].", {-kMaxVelocityDegS, kMaxVelocityDegS}},
+    {"a0", "deg/s^2", "Start acceleration per joint [deg/s^2].", {-kMaxAccelDegS2, kMaxAccelDegS2}},
+    {"af", "deg/s^2", "End acceleration per joint [deg/s^2].", {-kMaxAccelDegS2, kMaxAccelDegS2}},
+    {"j0", "deg/s^3", "Start jerk per joint [deg/s^3].", {-kMaxJerkDegS3, kMaxJerkDegS3}},
+    {"jf", "deg/s^3", "End jerk per joint [deg/s^3].", {-kMaxJerkDegS3, kMaxJerkDegS3}},
+    {"s0", "deg/s^4", "Start snap per joint [deg/s^4].", {-kMaxSnapDegS4, kMaxSnapDegS4}},
+    {"sf", "deg/s^4", "End snap per joint [deg/s^4].", {-kMaxSnapDegS4, kMaxSnapDegS4}},
 };
 
 void addJointOption(QCommandLineParser &parser, const JointOption &option)
@@ -45,7 +54,7 @@ Status readJointOption(const QCommandLineParser &parser, const JointOption &opti
     const QString name = QString::fromLatin1(option.name);
     if (!parser.isSet(name))
         return Done{};
-    const auto values = parseJointList(parser.value(name), name, QString::fromLatin1(option.unit));
+    const auto values = parseJointList(parser.value(name), name, QString::fromLatin1(option.unit), option.range);
     if (!values)
         return values.error();
     target = *values;
@@ -66,22 +75,29 @@ void addMoveOptions(QCommandLineParser &parser)
 }
 
 Result<TrajectoryInput> moveFromOptions(const QCommandLineParser &parser, const RobotModel &model,
-                                        const ProfileSpec &profile)
+                                        const ProfileSpec &profile, JointCheck check)
 {
     TrajectoryInput input;
     input.profile = profile;
     input.limits = model.limits;
+    if (check == JointCheck::NoLimits) {
+        for (JointLimits &limit : input.limits) {
+            limit.minDeg = -kMaxAbsAngleDeg;
+            limit.maxDeg = kMaxAbsAngleDeg;
+        }
+    }
     for (const char *name : {"from", "to"}) {
         const QString option = QString::fromLatin1(name);
         if (!parser.isSet(option))
             return Error{ErrorCode::InvalidArgument, QStringLiteral("--%1 is required (five angles in deg)").arg(option).toStdString()};
-        const auto joints = parseJointList(parser.value(option), option, QStringLiteral("deg"));
+        const auto joints = parseJointAngles(parser.value(option), option, model, check);
         if (!joints)
             return joints.error();
         (option == QLatin1String("from") ? input.startDeg : input.goalDeg) = *joints;
     }
     if (parser.isSet(QStringLiteral("duration"))) {
-        const auto duration = parseNumber(parser.value(QStringLiteral("duration")), QStringLiteral("duration"), QStringLiteral("s"));
+        const auto duration = parseNumber(parser.value(QStringLiteral("duration")), QStringLiteral("duration"),
+                                          QStringLiteral("s"), kDurationRange);
         if (!duration)
             return duration.error();
         input.durationS = *duration;
@@ -113,7 +129,7 @@ Result<TrajectoryInput> moveFromOptions(const QCommandLineParser &parser, const 
     return input;
 }
 
-Result<Trajectory> planFromOptions(const QCommandLineParser &parser, const QString &profileName)
+Result<Trajectory> planFromOptions(const QCommandLineParser &parser, const QString &profileName, JointCheck check)
 {
     const auto profile = parseProfile(profileName.toStdString());
     if (!profile)
@@ -121,10 +137,18 @@ Result<Trajectory> planFromOptions(const QCommandLineParser &parser, const QStri
     const auto model = robotFromOptions(parser);
     if (!model)
         return model.error();
-    const auto input = moveFromOptions(parser, *model, *profile);
+    const auto input = moveFromOptions(parser, *model, *profile, check);
     if (!input)
         return input.error();
-    return planTrajectory(*input);
+    Result<Trajectory> trajectory = planTrajectory(*input);
+    if (trajectory && trajectory->durationS() > kMaxDurationS) {
+        return Error{ErrorCode::InvalidArgument,
+                     QStringLiteral("the move takes %1 s within the limits; at most %2 s: raise --vmax, --amax or --jmax")
+                         .arg(trajectory->durationS(), 0, 'g', 6)
+                         .arg(kMaxDurationS)
+                         .toStdString()};
+    }
+    return trajectory;
 }
 
 } // namespace spoonbot::cli

@@ -34,56 +34,117 @@ Result<Format> formatOption(const QCommandLineParser &parser, const QStringList 
     return Format::Text;
 }
 
-Result<double> parseNumber(const QString &text, const QString &option, const QString &unit)
+namespace {
+
+QString number(double value)
+{
+    return QString::number(value, 'g', 6);
+}
+
+//! The number in `text` and, when it is not acceptable, the rest of the message after
+//! "--option is " ("'x'; must be a finite number in s", "1e-12 s; must be 0.02…3600 s").
+struct CheckedNumber
+{
+    double value = 0.0;
+    QString problem; //!< empty = acceptable
+};
+
+CheckedNumber checkNumber(const QString &text, const QString &unit, NumberRange range)
 {
     bool ok = false;
     const double value = text.trimmed().toDouble(&ok);
-    if (!ok || !std::isfinite(value)) {
-        return Error{ErrorCode::InvalidArgument,
-                     QStringLiteral("--%1 is '%2'; must be a finite number in %3")
-                         .arg(option, text, unit)
-                         .toStdString()};
+    if (!ok || !std::isfinite(value))
+        return {value, QStringLiteral("'%1'; must be a finite number in %2").arg(text, unit)};
+    if (value < range.min || value > range.max) {
+        return {value, QStringLiteral("%1 %2; must be %3…%4 %2")
+                           .arg(number(value), unit, number(range.min), number(range.max))};
     }
-    return value;
+    return {value, {}};
+}
+
+Error invalid(const QString &message, int joint = -1)
+{
+    return Error{ErrorCode::InvalidArgument, message.toStdString(), joint};
+}
+
+} // namespace
+
+Result<double> parseNumber(const QString &text, const QString &option, const QString &unit, NumberRange range)
+{
+    const CheckedNumber checked = checkNumber(text, unit, range);
+    if (!checked.problem.isEmpty())
+        return invalid(QStringLiteral("--%1 is %2").arg(option, checked.problem));
+    return checked.value;
 }
 
 Result<std::vector<double>> parseNumberList(const QString &text, const QString &option,
-                                            const QString &unit)
+                                            const QString &unit, NumberRange range)
 {
     std::vector<double> values;
     const QStringList parts = text.split(QLatin1Char(','));
     for (int i = 0; i < parts.size(); ++i) {
-        const Result<double> value = parseNumber(parts[i], option, unit);
-        if (!value) {
-            return Error{ErrorCode::InvalidArgument,
-                         QStringLiteral("--%1 item %2 is '%3'; must be a finite number in %4")
-                             .arg(option)
-                             .arg(i + 1)
-                             .arg(parts[i], unit)
-                             .toStdString()};
-        }
-        values.push_back(*value);
+        const CheckedNumber checked = checkNumber(parts[i], unit, range);
+        if (!checked.problem.isEmpty())
+            return invalid(QStringLiteral("--%1 item %2 is %3").arg(option).arg(i + 1).arg(checked.problem), i);
+        values.push_back(checked.value);
     }
     return values;
 }
 
-Result<JointVector> parseJointList(const QString &text, const QString &option, const QString &unit)
+Result<JointVector> parseJointList(const QString &text, const QString &option, const QString &unit,
+                                   NumberRange range)
 {
-    const auto values = parseNumberList(text, option, unit);
+    const auto values = parseNumberList(text, option, unit, range);
     if (!values)
         return values.error();
     if (values->size() != std::size_t(kJointCount)) {
-        return Error{ErrorCode::InvalidArgument,
-                     QStringLiteral("--%1 has %2 values; must have %3 (one per joint, in %4)")
-                         .arg(option)
-                         .arg(values->size())
-                         .arg(kJointCount)
-                         .arg(unit)
-                         .toStdString()};
+        return invalid(QStringLiteral("--%1 has %2 values; must have %3 (one per joint, in %4)")
+                           .arg(option)
+                           .arg(values->size())
+                           .arg(kJointCount)
+                           .arg(unit));
     }
     JointVector joints;
     for (int i = 0; i < kJointCount; ++i)
         joints[i] = (*values)[std::size_t(i)];
+    return joints;
+}
+
+void addNoLimitsOption(QCommandLineParser &parser)
+{
+    parser.addOption({QStringLiteral("no-limits"),
+                      QStringLiteral("Accept joint angles outside the robot's joint ranges (up to ±%1 deg); "
+                                     "for computing only, run never does.")
+                          .arg(kMaxAbsAngleDeg)});
+}
+
+JointCheck jointCheckFromOptions(const QCommandLineParser &parser)
+{
+    return parser.isSet(QStringLiteral("no-limits")) ? JointCheck::NoLimits : JointCheck::RobotUnlessNoLimits;
+}
+
+Result<JointVector> parseJointAngles(const QString &text, const QString &option, const RobotModel &model,
+                                     JointCheck check)
+{
+    const QString unit = QStringLiteral("deg");
+    if (check == JointCheck::NoLimits)
+        return parseJointList(text, option, unit, {-kMaxAbsAngleDeg, kMaxAbsAngleDeg});
+    const auto joints = parseJointList(text, option, unit);
+    if (!joints)
+        return joints;
+    for (int i = 0; i < kJointCount; ++i) {
+        const JointLimits &limits = model.limits[std::size_t(i)];
+        const double q = (*joints)[i];
+        if (q >= limits.minDeg && q <= limits.maxDeg)
+            continue;
+        QString message = QStringLiteral("--%1 item %2 is %3 deg; joint %2 allows %4…%5 deg")
+                              .arg(option)
+                              .arg(i + 1)
+                              .arg(number(q), number(limits.minDeg), number(limits.maxDeg));
+        if (check == JointCheck::RobotUnlessNoLimits)
+            message += QStringLiteral(" (use --no-limits to plan outside them)");
+        return Error{ErrorCode::JointLimit, message.toStdString(), i};
+    }
     return joints;
 }
 

@@ -3,10 +3,13 @@
 
 #include "common/error.h"
 #include "common/types.h"
+#include "protocol/protocol.h"
+#include "robot/robotmodel.h"
 
 #include <QCommandLineParser>
 #include <QString>
 
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -18,13 +21,46 @@ enum class Format { Text, Json, Csv };
 void addFormatOption(QCommandLineParser &parser, const QStringList &allowed);
 Result<Format> formatOption(const QCommandLineParser &parser, const QStringList &allowed);
 
-//! "a,b,c" → numbers; `option` and `unit` name the field in errors.
+//! Inclusive bounds of an option's value [the option's unit]; the default is any finite number.
+struct NumberRange
+{
+    double min = -std::numeric_limits<double>::max();
+    double max = std::numeric_limits<double>::max();
+};
+
+//! Shortest move or segment: one servo period, the robot's smallest step in time [s].
+inline constexpr double kMinDurationS = proto::kServoPeriodMs / 1000.0;
+//! Longest move or segment worth planning [s]; longer ones come from absurd limits.
+inline constexpr double kMaxDurationS = 3600.0;
+inline constexpr NumberRange kDurationRange{kMinDurationS, kMaxDurationS}; //!< [s]
+inline constexpr NumberRange kRateRange{0.1, 10000.0};                      //!< sampling [Hz]
+//! Largest joint angle anyone means, even with --no-limits: ten turns [deg].
+inline constexpr double kMaxAbsAngleDeg = 3600.0;
+
+//! "a,b,c" → numbers, each within `range`; `option` and `unit` name the field in errors.
 Result<std::vector<double>> parseNumberList(const QString &text, const QString &option,
-                                            const QString &unit);
-//! Exactly five comma-separated numbers.
-Result<JointVector> parseJointList(const QString &text, const QString &option, const QString &unit);
-//! One finite number.
-Result<double> parseNumber(const QString &text, const QString &option, const QString &unit);
+                                            const QString &unit, NumberRange range = {});
+//! Exactly five comma-separated numbers, each within `range`.
+Result<JointVector> parseJointList(const QString &text, const QString &option, const QString &unit,
+                                   NumberRange range = {});
+//! One finite number within `range`.
+Result<double> parseNumber(const QString &text, const QString &option, const QString &unit,
+                           NumberRange range = {});
+
+//! How joint angles given on the command line are checked.
+enum class JointCheck {
+    Robot,               //!< within the robot's range of each joint; nothing overrides it
+    RobotUnlessNoLimits, //!< within the robot's range; the command offers --no-limits
+    NoLimits,            //!< --no-limits was given: only within ±kMaxAbsAngleDeg
+};
+
+//! Adds --no-limits (for commands that compute but never move the arm).
+void addNoLimitsOption(QCommandLineParser &parser);
+//! RobotUnlessNoLimits, or NoLimits when --no-limits is set (addNoLimitsOption was called).
+JointCheck jointCheckFromOptions(const QCommandLineParser &parser);
+//! Five joint angles [deg], each checked against `model`'s joint range as `check` says.
+Result<JointVector> parseJointAngles(const QString &text, const QString &option, const RobotModel &model,
+                                     JointCheck check);
 
 //! Adds --help and parses. Returns std::nullopt to go on, or the exit code to return at once
 //! (kExitOk after printing --help, kExitBadInput after printing a parse error).

@@ -252,6 +252,87 @@ private slots:
         QVERIFY2(run.err.contains(message) || QString::fromUtf8(run.out).contains(message), qPrintable(run.err));
     }
 
+    void contractRefusesWithFieldValueAndUnit_data()
+    {
+        QTest::addColumn<QStringList>("arguments");
+        QTest::addColumn<QString>("field");
+        QTest::addColumn<QString>("value");
+        QTest::addColumn<QString>("unit");
+        const QString from = QStringLiteral("--from");
+        const QString to = QStringLiteral("--to");
+        const QString duration = QStringLiteral("--duration");
+        const QStringList move{from, QStringLiteral("0,90,0,0,0"), to, QStringLiteral("0,90,0,0,10")};
+        const QStringList simMove{QStringLiteral("run"), QStringLiteral("--port"), QStringLiteral("sim"), from,
+                                  QStringLiteral("90,90,0,0,-90"), to, QStringLiteral("90,90,0,0,-60")};
+        const auto five = [](const char *value) { return QStringList(5, QString::fromLatin1(value)).join(QLatin1Char(',')); };
+        QTest::newRow("fk huge angle") << QStringList{"fk", "--joints", "1e308,90,0,0,0"} << "--joints item 1" << "1e+308" << "deg";
+        QTest::newRow("fk outside joint 2") << QStringList{"fk", "--joints", "0,200,0,0,0"} << "joint 2 allows 0…180" << "200" << "--no-limits";
+        QTest::newRow("fk no-limits absurd") << QStringList{"fk", "--joints", "5000,90,0,0,0", "--no-limits"} << "--joints item 1" << "5000" << "deg";
+        QTest::newRow("ik huge position") << QStringList{"ik", "--position", "1e308,0,0"} << "--position item 1" << "1e+308" << "mm";
+        QTest::newRow("ik pitch") << QStringList{"ik", "--position", "150,0,-250", "--pitch", "1e9"} << "--pitch" << "1e+09" << "deg";
+        QTest::newRow("ik seed outside") << QStringList{"ik", "--position", "150,0,-250", "--seed", "0,90,0,0,90"} << "--seed item 5" << "90" << "deg";
+        QTest::newRow("plan before 0") << (QStringList{"plan", duration, "1", "--at", "-1,0.5"} + move) << "--at item 1" << "-1" << "s";
+        QTest::newRow("plan after T") << (QStringList{"plan", duration, "1", "--at", "0,100"} + move) << "--at item 2" << "100" << "s";
+        QTest::newRow("plan tiny duration") << (QStringList{"plan", duration, "1e-12"} + move) << "--duration" << "1e-12" << "s";
+        QTest::newRow("plan huge duration") << (QStringList{"plan", duration, "1e9"} + move) << "--duration" << "1e+09" << "s";
+        QTest::newRow("plan tiny jerk limit") << (QStringList{"plan", "--jmax", five("1e-300")} + move) << "--jmax item 1" << "1e-300" << "deg/s^3";
+        QTest::newRow("plan negative velocity limit") << (QStringList{"plan", "--vmax", five("-5")} + move) << "--vmax item 1" << "-5" << "deg/s";
+        QTest::newRow("plan hours long") << QStringList{"plan", from, "0,90,0,0,-135", to, "0,90,0,0,45", "--vmax", five("0.1")}
+                                         << "--vmax" << "3937.5" << "s";
+        QTest::newRow("plan huge start velocity") << (QStringList{"plan", "--profile", "nonic", duration, "2", "--v0", "1e300,0,0,0,0"} + move)
+                                                  << "--v0 item 1" << "1e+300" << "deg/s";
+        QTest::newRow("plan start outside") << QStringList{"plan", from, "0,200,0,0,0", to, "0,90,0,0,0"} << "--from item 2" << "200" << "deg";
+        QTest::newRow("plan rate") << (QStringList{"plan", "--rate", "0"} + move) << "--rate" << "0" << "Hz";
+        QTest::newRow("coeffs goal outside") << QStringList{"coeffs", from, "0,90,0,0,0", to, "0,90,0,0,60"} << "--to item 5" << "60" << "deg";
+        QTest::newRow("compare tiny duration") << (QStringList{"compare", duration, "0.001"} + move) << "--duration" << "0.001" << "s";
+        QTest::newRow("cycle bowl 0") << QStringList{"cycle", "--poses", SPOONBOT_SOURCE_DIR "/resources/poses/example-poses.json", "--bowl", "0"}
+                                      << "--bowl" << "'0'" << "bowl number, 1 or more";
+        QTest::newRow("cycle rate") << QStringList{"cycle", "--poses", SPOONBOT_SOURCE_DIR "/resources/poses/example-poses.json", "--rate", "-50"}
+                                    << "--rate" << "-50" << "Hz";
+        QTest::newRow("via tiny segment") << QStringList{"via", "--waypoints", "0,90,0,0,-90;10,90,0,0,-90", "--times", "1e-12"}
+                                          << "--times item 1" << "1e-12" << "s";
+        QTest::newRow("flash missing hex") << QStringList{"flash", "--port", "/dev/null", "--hex", "/nonexistent/firmware.hex"}
+                                           << "--hex" << "/nonexistent/firmware.hex" << "does not exist";
+        QTest::newRow("run tiny duration") << (simMove + QStringList{duration, "1e-12"}) << "--duration" << "1e-12" << "s";
+        QTest::newRow("run no motion") << QStringList{"run", "--port", "sim", from, "90,90,0,0,-90", to, "90,90,0,0,-90"}
+                                       << "servo period" << "0.02" << "s";
+        QTest::newRow("run poly:2 ends moving") << (simMove + QStringList{"--profile", "poly:2", duration, "2"})
+                                                << "ends with joint 5" << "30" << "deg/s";
+        QTest::newRow("run end velocity") << (simMove + QStringList{"--vf", "0,0,0,0,10", duration, "2"})
+                                          << "ends with joint 5" << "10" << "deg/s";
+        QTest::newRow("run start velocity") << (simMove + QStringList{"--v0", "0,0,0,0,10", duration, "2"})
+                                            << "starts with joint 5" << "10" << "deg/s";
+        // The link checks positions and steps of velocity only; the plan's peaks are checked before it.
+        QTest::newRow("run above robot acceleration") << (simMove + QStringList{"--amax", five("1e5"), "--jmax", five("1e7")})
+                                                      << "acceleration of joint 5" << "1500" << "deg/s^2";
+    }
+
+    void contractRefusesWithFieldValueAndUnit()
+    {
+        // Every refusal is bad input (exit 2) and says which option, what value and in what unit.
+        QFETCH(QStringList, arguments);
+        QFETCH(QString, field);
+        QFETCH(QString, value);
+        QFETCH(QString, unit);
+        const Run run = runCli(arguments);
+        QVERIFY2(run.exitCode == 2, qPrintable(QStringLiteral("exit %1: %2").arg(run.exitCode).arg(run.err)));
+        for (const QString &part : {field, value, unit})
+            QVERIFY2(run.err.contains(part), qPrintable(QStringLiteral("'%1' not in: %2").arg(part, run.err)));
+    }
+
+    void noLimitsComputesOutsideTheJointRanges()
+    {
+        // Joint 2 at 200 deg: 20 deg past straight up, the arm's plane turned by joint 1 = 0.
+        const QJsonObject fk = runJson({QStringLiteral("fk"), QStringLiteral("--joints"), QStringLiteral("0,200,0,0,0"),
+                                        QStringLiteral("--no-limits")});
+        QVERIFY(qAbs(at(fk[QStringLiteral("position_mm")], 0) - -413.4647531457997) < 1e-9);
+        QVERIFY(qAbs(at(fk[QStringLiteral("position_mm")], 2) - 200.48886306329422) < 1e-9);
+        const QJsonObject plan = runJson({QStringLiteral("plan"), QStringLiteral("--from"), QStringLiteral("0,90,0,0,0"),
+                                          QStringLiteral("--to"), QStringLiteral("0,200,0,0,0"), QStringLiteral("--duration"),
+                                          QStringLiteral("2"), QStringLiteral("--at"), QStringLiteral("2"), QStringLiteral("--no-limits")});
+        QCOMPARE(at(plan[QStringLiteral("samples")].toArray().at(0)[QStringLiteral("q")], 1), 200.0);
+    }
+
     void bowlNumbersAreOneBased()
     {
         // The Feed screen says "Bowl 1" for the poses file's first (index 0) bowl.

@@ -77,7 +77,7 @@ private slots:
         QTest::newRow("via too fast") << QStringList{"via", "--waypoints", "0,90,0,0,-90;90,90,0,0,-90", "--times", "0.05"}
                                       << "velocity of joint 1";
         QTest::newRow("via outside limits") << QStringList{"via", "--waypoints", "0,90,0,0,-90;0,90,100,0,-90"}
-                                            << "waypoint 2 joint 3 is 100 deg";
+                                            << "--waypoints[2] item 3 is 100 deg; joint 3 allows -90…90 deg";
         QTest::newRow("via one waypoint") << QStringList{"via", "--waypoints", "0,90,0,0,-90"} << "at least 2";
     }
     void badInputExitsTwoWithTheReason()
