@@ -34,15 +34,19 @@ int runCoeffs(const QStringList &arguments)
         perJoint.push_back(Eigen::Map<const Eigen::VectorXd>(coefficients->data(), Eigen::Index(coefficients->size())));
     }
 
+    const QString note = freeEndCondition(trajectory->input().profile);
     QTextStream out(stdout);
     if (format == Format::Json) {
         QJsonArray joints;
         for (int joint = 0; joint < kJointCount; ++joint)
             joints.append(QJsonObject{{QStringLiteral("joint"), joint + 1},
                                       {QStringLiteral("coefficients"), toJsonArray(perJoint[std::size_t(joint)])}});
-        printJson({{QStringLiteral("profile"), QString::fromStdString(toString(trajectory->input().profile))},
-                   {QStringLiteral("duration_s"), trajectory->durationS()},
-                   {QStringLiteral("joints"), joints}});
+        QJsonObject json{{QStringLiteral("profile"), QString::fromStdString(toString(trajectory->input().profile))},
+                         {QStringLiteral("duration_s"), trajectory->durationS()},
+                         {QStringLiteral("joints"), joints}};
+        if (!note.isEmpty())
+            json.insert(QStringLiteral("note"), note);
+        printJson(json);
         return kExitOk;
     }
     if (format == Format::Csv) {
@@ -60,6 +64,8 @@ int runCoeffs(const QStringList &arguments)
     }
     out << "profile " << QString::fromStdString(toString(trajectory->input().profile)) << ", duration "
         << QString::number(trajectory->durationS(), 'f', 4) << " s; q(t) = c0 + c1 t + c2 t^2 + ...\n";
+    if (!note.isEmpty())
+        out << "note: " << note << '\n';
     for (int joint = 0; joint < kJointCount; ++joint) {
         out << "joint " << joint + 1 << ':';
         for (Eigen::Index k = 0; k < perJoint[std::size_t(joint)].size(); ++k)

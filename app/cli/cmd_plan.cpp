@@ -78,14 +78,17 @@ QJsonObject toJson(const Trajectory &trajectory, const std::vector<TimedJointSta
     QJsonArray violations;
     for (const LimitViolation &violation : metrics.violations)
         violations.append(QString::fromStdString(violation.toString()));
-    return {{QStringLiteral("profile"), QString::fromStdString(toString(trajectory.input().profile))},
-            {QStringLiteral("duration_s"), trajectory.durationS()},
-            {QStringLiteral("samples"), jsonSamples},
-            {QStringLiteral("metrics"),
-             QJsonObject{{QStringLiteral("peak_velocity"), peaks(metrics, &JointMetrics::velocity)},
-                         {QStringLiteral("peak_acceleration"), peaks(metrics, &JointMetrics::acceleration)},
-                         {QStringLiteral("peak_jerk"), peaks(metrics, &JointMetrics::jerk)},
-                         {QStringLiteral("violations"), violations}}}};
+    QJsonObject json{{QStringLiteral("profile"), QString::fromStdString(toString(trajectory.input().profile))},
+                     {QStringLiteral("duration_s"), trajectory.durationS()},
+                     {QStringLiteral("samples"), jsonSamples},
+                     {QStringLiteral("metrics"),
+                      QJsonObject{{QStringLiteral("peak_velocity"), peaks(metrics, &JointMetrics::velocity)},
+                                  {QStringLiteral("peak_acceleration"), peaks(metrics, &JointMetrics::acceleration)},
+                                  {QStringLiteral("peak_jerk"), peaks(metrics, &JointMetrics::jerk)},
+                                  {QStringLiteral("violations"), violations}}}};
+    if (const QString note = freeEndCondition(trajectory.input().profile); !note.isEmpty())
+        json.insert(QStringLiteral("note"), note);
+    return json;
 }
 
 void printText(const Trajectory &trajectory, const std::vector<TimedJointState> &samples,
@@ -94,6 +97,8 @@ void printText(const Trajectory &trajectory, const std::vector<TimedJointState> 
     QTextStream out(stdout);
     out << "profile " << QString::fromStdString(toString(trajectory.input().profile)) << ", duration "
         << QString::number(trajectory.durationS(), 'f', 4) << " s, " << samples.size() << " samples\n";
+    if (const QString note = freeEndCondition(trajectory.input().profile); !note.isEmpty())
+        out << "note: " << note << '\n';
     out << "joint   peak v [deg/s]   peak a [deg/s^2]   peak j [deg/s^3]\n";
     for (int joint = 0; joint < kJointCount; ++joint) {
         const JointMetrics &m = metrics.joints[std::size_t(joint)];
@@ -131,7 +136,11 @@ int runPlan(const QStringList &arguments)
     const TrajectoryMetrics metrics = computeMetrics(*trajectory);
 
     switch (format) {
-    case Format::Csv: printCsv(*samples); break;
+    case Format::Csv:
+        printCsv(*samples);
+        if (const QString note = freeEndCondition(trajectory->input().profile); !note.isEmpty())
+            QTextStream(stderr) << "spoonbot-cli: note: " << note << Qt::endl; // CSV stays plain rows
+        break;
     case Format::Json: printJson(toJson(*trajectory, *samples, metrics)); break;
     case Format::Text: printText(*trajectory, *samples, metrics); break;
     }

@@ -333,6 +333,31 @@ private slots:
         QCOMPARE(at(plan[QStringLiteral("samples")].toArray().at(0)[QStringLiteral("q")], 1), 200.0);
     }
 
+    void evenPolynomialSaysWhichEndConditionIsFree_data()
+    {
+        QTest::addColumn<QString>("profile");
+        QTest::addColumn<QString>("note");
+        QTest::newRow("poly:2") << "poly:2" << "poly:2 leaves the end velocity free";
+        QTest::newRow("parabolic") << "parabolic" << "poly:2 leaves the end velocity free";
+        QTest::newRow("poly:4") << "poly:4" << "poly:4 leaves the end acceleration free";
+        QTest::newRow("poly:6") << "poly:6" << "poly:6 leaves the end jerk free";
+        QTest::newRow("poly:10") << "poly:10" << "poly:10 leaves the end derivative 5 free";
+        QTest::newRow("quintic") << "quintic" << "";
+    }
+
+    void evenPolynomialSaysWhichEndConditionIsFree()
+    {
+        QFETCH(QString, profile);
+        QFETCH(QString, note);
+        for (const QString &command : {QStringLiteral("plan"), QStringLiteral("coeffs")}) {
+            const QStringList arguments = QStringList{command, QStringLiteral("--profile"), profile} + kPaperMove;
+            const Run text = runCli(arguments);
+            QCOMPARE(text.exitCode, 0);
+            QCOMPARE(text.out.contains("note: " + note.toUtf8() + '\n'), !note.isEmpty());
+            QCOMPARE(runJson(arguments)[QStringLiteral("note")].toString(), note);
+        }
+    }
+
     void bowlNumbersAreOneBased()
     {
         // The Feed screen says "Bowl 1" for the poses file's first (index 0) bowl.
