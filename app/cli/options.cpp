@@ -113,7 +113,7 @@ Result<JointVector> parseJointList(const QString &text, const QString &option, c
 void addNoLimitsOption(QCommandLineParser &parser)
 {
     parser.addOption({QStringLiteral("no-limits"),
-                      QStringLiteral("Accept joint angles outside the robot's joint ranges (up to ±%1 deg); "
+                      QStringLiteral("Accept joint angles outside the robot's joint ranges (up to %1 deg either way); "
                                      "for computing only, run never does.")
                           .arg(kMaxAbsAngleDeg)});
 }
