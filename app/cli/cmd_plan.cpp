@@ -20,12 +20,13 @@ const QStringList kFormats = {QStringLiteral("text"), QStringLiteral("json"), QS
 Result<std::vector<TimedJointState>> samplesFromOptions(const QCommandLineParser &parser, const Trajectory &trajectory)
 {
     if (parser.isSet(QStringLiteral("at"))) {
-        const auto times = parseNumberList(parser.value(QStringLiteral("at")), QStringLiteral("at"), QStringLiteral("s"));
+        const auto times = parseNumberList(parser.value(QStringLiteral("at")), QStringLiteral("at"), QStringLiteral("s"),
+                                           {0.0, trajectory.durationS()});
         if (!times)
             return times.error();
         return trajectory.sampleAt(*times);
     }
-    const auto rate = parseNumber(parser.value(QStringLiteral("rate")), QStringLiteral("rate"), QStringLiteral("Hz"));
+    const auto rate = parseNumber(parser.value(QStringLiteral("rate")), QStringLiteral("rate"), QStringLiteral("Hz"), kRateRange);
     if (!rate)
         return rate.error();
     return trajectory.sample(*rate);
@@ -77,14 +78,17 @@ QJsonObject toJson(const Trajectory &trajectory, const std::vector<TimedJointSta
     QJsonArray violations;
     for (const LimitViolation &violation : metrics.violations)
         violations.append(QString::fromStdString(violation.toString()));
-    return {{QStringLiteral("profile"), QString::fromStdString(toString(trajectory.input().profile))},
-            {QStringLiteral("duration_s"), trajectory.durationS()},
-            {QStringLiteral("samples"), jsonSamples},
-            {QStringLiteral("metrics"),
-             QJsonObject{{QStringLiteral("peak_velocity"), peaks(metrics, &JointMetrics::velocity)},
-                         {QStringLiteral("peak_acceleration"), peaks(metrics, &JointMetrics::acceleration)},
-                         {QStringLiteral("peak_jerk"), peaks(metrics, &JointMetrics::jerk)},
-                         {QStringLiteral("violations"), violations}}}};
+    QJsonObject json{{QStringLiteral("profile"), QString::fromStdString(toString(trajectory.input().profile))},
+                     {QStringLiteral("duration_s"), trajectory.durationS()},
+                     {QStringLiteral("samples"), jsonSamples},
+                     {QStringLiteral("metrics"),
+                      QJsonObject{{QStringLiteral("peak_velocity"), peaks(metrics, &JointMetrics::velocity)},
+                                  {QStringLiteral("peak_acceleration"), peaks(metrics, &JointMetrics::acceleration)},
+                                  {QStringLiteral("peak_jerk"), peaks(metrics, &JointMetrics::jerk)},
+                                  {QStringLiteral("violations"), violations}}}};
+    if (const QString note = freeEndCondition(trajectory.input().profile); !note.isEmpty())
+        json.insert(QStringLiteral("note"), note);
+    return json;
 }
 
 void printText(const Trajectory &trajectory, const std::vector<TimedJointState> &samples,
@@ -93,6 +97,8 @@ void printText(const Trajectory &trajectory, const std::vector<TimedJointState> 
     QTextStream out(stdout);
     out << "profile " << QString::fromStdString(toString(trajectory.input().profile)) << ", duration "
         << QString::number(trajectory.durationS(), 'f', 4) << " s, " << samples.size() << " samples\n";
+    if (const QString note = freeEndCondition(trajectory.input().profile); !note.isEmpty())
+        out << "note: " << note << '\n';
     out << "joint   peak v [deg/s]   peak a [deg/s^2]   peak j [deg/s^3]\n";
     for (int joint = 0; joint < kJointCount; ++joint) {
         const JointMetrics &m = metrics.joints[std::size_t(joint)];
@@ -115,11 +121,13 @@ int runPlan(const QStringList &arguments)
                       QStringLiteral("name"), QStringLiteral("septic")});
     addMoveOptions(parser);
     parser.addOption({QStringLiteral("rate"), QStringLiteral("Sampling rate [Hz] (default 50)."), QStringLiteral("Hz"), QStringLiteral("50")});
-    parser.addOption({QStringLiteral("at"), QStringLiteral("Sample at these times [s] instead."), QStringLiteral("T1,T2,...")});
+    parser.addOption({QStringLiteral("at"), QStringLiteral("Sample at these times [s], each within 0..T, instead."),
+                      QStringLiteral("T1,T2,...")});
+    addNoLimitsOption(parser);
     Format format = Format::Text;
     if (const auto exit = parseCommand(parser, arguments, kFormats, format))
         return *exit;
-    const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")));
+    const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")), jointCheckFromOptions(parser));
     if (!trajectory)
         return failInput(trajectory.error());
     const auto samples = samplesFromOptions(parser, *trajectory);
@@ -128,7 +136,11 @@ int runPlan(const QStringList &arguments)
     const TrajectoryMetrics metrics = computeMetrics(*trajectory);
 
     switch (format) {
-    case Format::Csv: printCsv(*samples); break;
+    case Format::Csv:
+        printCsv(*samples);
+        if (const QString note = freeEndCondition(trajectory->input().profile); !note.isEmpty())
+            QTextStream(stderr) << "spoonbot-cli: note: " << note << Qt::endl; // CSV stays plain rows
+        break;
     case Format::Json: printJson(toJson(*trajectory, *samples, metrics)); break;
     case Format::Text: printText(*trajectory, *samples, metrics); break;
     }

@@ -73,11 +73,11 @@ private slots:
         QTest::newRow("missing poses file") << QStringList{"cycle", "--poses", "/nonexistent.json()", "--format", "json"}
                                             << "cannot read";
         QTest::newRow("unknown preset") << QStringList{"cycle", "--poses", kExample, "--preset", "turbo"} << "turbo";
-        QTest::newRow("no such bowl") << QStringList{"cycle", "--poses", kExample, "--bowl", "4"} << "bowl 5 does not exist";
+        QTest::newRow("no such bowl") << QStringList{"cycle", "--poses", kExample, "--bowl", "2"} << "bowl 2 does not exist";
         QTest::newRow("via too fast") << QStringList{"via", "--waypoints", "0,90,0,0,-90;90,90,0,0,-90", "--times", "0.05"}
                                       << "velocity of joint 1";
         QTest::newRow("via outside limits") << QStringList{"via", "--waypoints", "0,90,0,0,-90;0,90,100,0,-90"}
-                                            << "waypoint 2 joint 3 is 100 deg";
+                                            << "--waypoints[2] item 3 is 100 deg; joint 3 allows -90…90 deg";
         QTest::newRow("via one waypoint") << QStringList{"via", "--waypoints", "0,90,0,0,-90"} << "at least 2";
     }
     void badInputExitsTwoWithTheReason()
