@@ -4,18 +4,17 @@
 spoonbot_add_qtest(NAME tst_mainwindow SOURCES tst_mainwindow.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_teach SOURCES tst_teach.cpp guibench.h ../core/session/sessionposes.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_settings SOURCES tst_settings.cpp LIBS spoonbot::ui LABELS ui)
-spoonbot_add_qtest(NAME tst_screenwords SOURCES tst_screenwords.cpp guibench.h LIBS spoonbot::ui LABELS ui)
+spoonbot_add_qtest(NAME tst_screenwords SOURCES tst_screenwords.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_screensizes SOURCES tst_screensizes.cpp guibench.h LIBS spoonbot::ui LABELS ui)
-target_compile_definitions(tst_screensizes PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_compile_definitions(tst_mainwindow PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # caregiver trust: STOP anywhere, the primary action, recovery after a stop
 spoonbot_add_qtest(NAME tst_stopanywhere SOURCES tst_stopanywhere.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
-target_compile_definitions(tst_stopanywhere PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spoonbot_add_qtest(NAME tst_primaryaction SOURCES tst_primaryaction.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
-target_compile_definitions(tst_primaryaction PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spoonbot_add_qtest(NAME tst_recovery SOURCES tst_recovery.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
-target_compile_definitions(tst_recovery PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The suites that load resources/poses/example-poses.json (feedhelpers.h).
+foreach(suite IN ITEMS tst_mainwindow tst_screenwords tst_screensizes tst_stopanywhere tst_primaryaction tst_recovery)
+    target_compile_definitions(${suite} PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
 
 # engineering screen (UI-2)
 spoonbot_add_qtest(NAME tst_engineering SOURCES tst_engineering.cpp LIBS spoonbot::ui Qt6::Svg LABELS ui)

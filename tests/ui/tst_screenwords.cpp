@@ -7,6 +7,7 @@
 #include "common/testmain.h"
 #include "engineering/engineeringscreen.h"
 #include "engineering/measuredview.h"
+#include "feedhelpers.h"
 #include "guibench.h"
 #include "messageline.h"
 #include "settings/settingsscreen.h"
@@ -32,21 +33,12 @@
 #include <set>
 
 using namespace spoonbot;
+using spoonbot::test::findNamed;
 
 namespace {
 
 //! Emulated time one gentle teach move needs at most [ms].
 constexpr int kMoveBudgetMs = 30000;
-
-template <typename Widget>
-Widget *findNamed(QWidget *root, const QString &accessibleName)
-{
-    for (Widget *w : root->findChildren<Widget *>()) {
-        if (w->accessibleName() == accessibleName)
-            return w;
-    }
-    return nullptr;
-}
 
 //! What a screen reader reads as the widget's name.
 QString spokenName(QWidget *widget)
