@@ -185,15 +185,15 @@
 <context>
     <name>spoonbot::CaregiverScreen</name>
     <message>
-        <location filename="../../ui/caregiver/caregiverscreen.cpp" line="+44"/>
+        <location filename="../../ui/caregiver/caregiverscreen.cpp" line="+59"/>
         <location line="+2"/>
-        <location line="+197"/>
+        <location line="+306"/>
         <location line="+1"/>
         <source>Bowl %1</source>
         <translation>Schale %1</translation>
     </message>
     <message>
-        <location line="-187"/>
+        <location line="-299"/>
         <location line="+1"/>
         <source>Feed</source>
         <translation>Essen geben</translation>
@@ -204,7 +204,7 @@
         <translation>Leertaste oder Eingabetaste</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+4"/>
         <source>Done</source>
         <translation>Fertig</translation>
     </message>
@@ -219,38 +219,64 @@
         <translation>Die Person hat gegessen: Der Löffel fährt zurück (Leertaste oder Eingabetaste)</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+10"/>
         <source>Why Feed is not available</source>
         <translation>Warum „Essen geben“ nicht verfügbar ist</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+9"/>
         <source>Step %1: %2</source>
         <translation>Schritt %1: %2</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>Progress of the feeding</source>
         <translation>Fortschritt beim Essengeben</translation>
     </message>
     <message>
-        <location line="+5"/>
-        <location line="+146"/>
+        <location line="+4"/>
+        <location line="+271"/>
         <source>Pause</source>
         <translation>Pause</translation>
     </message>
     <message>
-        <location line="-145"/>
+        <location line="-270"/>
         <source>Pause or continue</source>
         <translation>Anhalten oder fortsetzen</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+41"/>
+        <source>The spoon could not be brought back. %1</source>
+        <translation>Der Löffel konnte nicht zurückgebracht werden. %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Take the spoon back</source>
+        <translation>Löffel zurücknehmen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Slowly out the way it came, then home (Space or Enter)</source>
+        <translation>Langsam auf demselben Weg zurück, dann in die Grundstellung (Leertaste oder Eingabetaste)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Go home</source>
+        <translation>Zur Grundstellung</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Slowly straight home from where it stopped</source>
+        <translation>Langsam von der Stelle, an der er gestoppt hat, direkt in die Grundstellung</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <location line="+69"/>
         <source>Options</source>
         <translation>Optionen</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="-66"/>
         <source>Speed</source>
         <translation>Geschwindigkeit</translation>
     </message>
@@ -305,27 +331,27 @@
         <translation>Zwei Taster: Leertaste = nächste Schale, Eingabetaste = Essen geben</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+2"/>
         <source>Speed:</source>
         <translation>Geschwindigkeit:</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>At the mouth:</source>
         <translation>Am Mund:</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Controls:</source>
         <translation>Bedienung:</translation>
     </message>
     <message>
-        <location line="+78"/>
-        <source>Feed could not start: %1</source>
-        <translation>„Essen geben“ konnte nicht starten: %1</translation>
+        <location line="+93"/>
+        <source>Feed could not start. %1 Teach the poses again on the Teach screen.</source>
+        <translation>„Essen geben“ konnte nicht starten. %1 Lernen Sie die Positionen unter Einlernen neu ein.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+88"/>
         <source>The spoon is at the mouth. Press Done when the person has eaten.</source>
         <translation>Der Löffel ist am Mund. Drücken Sie „Fertig“, wenn die Person gegessen hat.</translation>
     </message>
@@ -347,12 +373,12 @@
 (nicht eingelernt)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+8"/>
         <source>Continue</source>
         <translation>Weiter</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>now</source>
         <translation>jetzt</translation>
     </message>
@@ -516,12 +542,17 @@
         <translation>Technikansichten</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+23"/>
         <source>Curve to run on the robot</source>
         <translation>Kurve, die der Roboter fahren soll</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Curve to run:</source>
+        <translation>Auszuführende Kurve:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Run on robot</source>
         <translation>Ausführen</translation>
     </message>
@@ -531,7 +562,17 @@
         <translation>Gewählte Kurve am Roboter ausführen</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+1"/>
+        <source>Move to start</source>
+        <translation>Zum Start</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move the arm gently to where the chosen curve starts</source>
+        <translation>Arm sanft zum Startpunkt der gewählten Kurve fahren</translation>
+    </message>
+    <message>
+        <location line="+17"/>
         <source>Export CSV…</source>
         <translation>CSV-Export…</translation>
     </message>
@@ -571,12 +612,12 @@
         <translation>SVG-Zeichnung (*.svg)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+13"/>
         <source>Engineering status</source>
         <translation>Status der Technikansicht</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+23"/>
         <source>%1 of %2 curves could not be planned: see the table.</source>
         <translation>%1 von %2 Kurven konnten nicht geplant werden: siehe Tabelle.</translation>
     </message>
@@ -591,12 +632,37 @@
         <translation>Telemetrie empfangen, aber von dieser Ansicht aus wurde keine Kurve ausgeführt.</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+35"/>
         <source>Asked the robot to run %1 (%2 s).</source>
         <translation>Roboter angewiesen, %1 auszuführen (%2 s).</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+13"/>
+        <source>The robot refused the curve: the arm is not where it starts (joint %1). Press Move to start, then Run on robot. (%2)</source>
+        <translation>Der Roboter hat die Kurve abgelehnt: Der Arm steht nicht an ihrem Startpunkt (Gelenk %1). Drücken Sie „Zum Start“, dann „Ausführen“. (%2)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The robot refused the curve: %1</source>
+        <translation>Der Roboter hat die Kurve abgelehnt: %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Moving the arm gently to the start of %1…</source>
+        <translation>Der Arm fährt sanft zum Startpunkt von %1…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The arm cannot move to the start: %1</source>
+        <translation>Der Arm kann nicht zum Startpunkt fahren: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The arm is at the start of %1. Press Run on robot.</source>
+        <translation>Der Arm steht am Startpunkt von %1. Drücken Sie „Ausführen“.</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>spoonbot profile comparison</source>
         <translation>spoonbot-Profilvergleich</translation>
     </message>
@@ -614,7 +680,7 @@
 <context>
     <name>spoonbot::JogPanel</name>
     <message>
-        <location filename="../../ui/teach/jogpanel.cpp" line="+29"/>
+        <location filename="../../ui/teach/jogpanel.cpp" line="+31"/>
         <source>Joints [°]</source>
         <translation>Gelenke [°]</translation>
     </message>
@@ -694,9 +760,14 @@
         <translation>Schritt:</translation>
     </message>
     <message>
-        <location line="+44"/>
-        <source>Cannot move the spoon there: %1</source>
-        <translation>Der Löffel kann nicht dorthin bewegt werden: %1</translation>
+        <location line="+46"/>
+        <source>Try Up or Down first.</source>
+        <translation>Versuchen Sie zuerst „Hoch“ oder „Runter“.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Try another direction or a smaller step.</source>
+        <translation>Versuchen Sie eine andere Richtung oder eine kleinere Schrittweite.</translation>
     </message>
 </context>
 <context>
@@ -735,7 +806,7 @@
 <context>
     <name>spoonbot::MainWindow</name>
     <message>
-        <location filename="../../ui/mainwindow.cpp" line="+41"/>
+        <location filename="../../ui/mainwindow.cpp" line="+45"/>
         <source>spoonbot</source>
         <translation>spoonbot</translation>
     </message>
@@ -775,12 +846,17 @@
         <translation>%1 (nicht gespeichert: %2)</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+69"/>
         <source>Not connected</source>
         <translation>Nicht verbunden</translation>
     </message>
     <message>
         <location line="+1"/>
+        <source>Not connected. %1</source>
+        <translation>Nicht verbunden. %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Connecting…</source>
         <translation>Verbindung wird hergestellt…</translation>
     </message>
@@ -790,7 +866,7 @@
         <translation>%1 — Firmware %2</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>Moving — %1</source>
         <translation>In Bewegung — %1</translation>
     </message>
@@ -828,7 +904,7 @@
 <context>
     <name>spoonbot::MeasuredView</name>
     <message>
-        <location filename="../../ui/engineering/measuredview.cpp" line="+19"/>
+        <location filename="../../ui/engineering/measuredview.cpp" line="+27"/>
         <source>Measured vs planned joint angle</source>
         <translation>Gemessener vs. geplanter Gelenkwinkel</translation>
     </message>
@@ -858,7 +934,7 @@
         <translation>Gelenkwinkel q [°]</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+37"/>
         <source>J%1 planned</source>
         <translation>J%1 geplant</translation>
     </message>
@@ -873,7 +949,7 @@
         <translation>J%1 gemessen</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>%1 samples over %2 s. Largest setpoint deviation from the plan: %3° (J%4).</source>
         <translation>%1 Abtastwerte über %2 s. Größte Abweichung des Sollwerts vom Plan: %3° (J%4).</translation>
     </message>
@@ -891,6 +967,15 @@
         <location line="+2"/>
         <source> IMU: largest deviation from 1 g is %1 m/s².</source>
         <translation> IMU: Die größte Abweichung von 1 g beträgt %1 m/s².</translation>
+    </message>
+</context>
+<context>
+    <name>spoonbot::MessageLine</name>
+    <message>
+        <location filename="../../ui/messageline.cpp" line="+18"/>
+        <location line="+3"/>
+        <source>Details</source>
+        <translation>Details</translation>
     </message>
 </context>
 <context>
@@ -1073,6 +1158,104 @@
         <location line="+33"/>
         <source>Joint %1, %2: &quot;%3&quot; is not a number.</source>
         <translation>Gelenk %1, %2: „%3“ ist keine Zahl.</translation>
+    </message>
+</context>
+<context>
+    <name>spoonbot::PlainWords</name>
+    <message>
+        <location filename="../../ui/plainwords.cpp" line="+30"/>
+        <source>No robot is plugged in at %1. Check the cable, then press Connect.</source>
+        <translation>An %1 ist kein Roboter angeschlossen. Prüfen Sie das Kabel und drücken Sie dann „Verbinden“.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Another program is using %1. Close it, then press Connect.</source>
+        <translation>Ein anderes Programm verwendet %1. Schließen Sie es und drücken Sie dann „Verbinden“.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>This computer does not allow spoonbot to open %1. See Details.</source>
+        <translation>Dieser Computer erlaubt spoonbot nicht, %1 zu öffnen. Siehe Details.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The board at %1 does not answer as a spoonbot robot.</source>
+        <translation>Die Platine an %1 antwortet nicht wie ein spoonbot-Roboter.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The robot&apos;s firmware is too old or too new for this program.</source>
+        <translation>Die Firmware des Roboters ist zu alt oder zu neu für dieses Programm.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The robot did not accept the robot configuration.</source>
+        <translation>Der Roboter hat die Roboterkonfiguration nicht angenommen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The robot refused the move.</source>
+        <translation>Der Roboter hat die Bewegung abgelehnt.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The robot refused a command.</source>
+        <translation>Der Roboter hat einen Befehl abgelehnt.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The robot stopped itself because of a fault.</source>
+        <translation>Der Roboter hat sich wegen einer Störung selbst gestoppt.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The robot stopped answering.</source>
+        <translation>Der Roboter antwortet nicht mehr.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The robot restarted.</source>
+        <translation>Der Roboter wurde neu gestartet.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The connection to the robot was lost. Check the cable.</source>
+        <translation>Die Verbindung zum Roboter ist abgebrochen. Prüfen Sie das Kabel.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>The arm can&apos;t reach further that way.</source>
+        <translation>Weiter reicht der Arm in diese Richtung nicht.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Joint %1 of the arm can&apos;t turn further that way.</source>
+        <translation>Gelenk %1 des Arms kann sich nicht weiter in diese Richtung drehen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>A joint of the arm can&apos;t turn further that way.</source>
+        <translation>Ein Gelenk des Arms kann sich nicht weiter in diese Richtung drehen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>The arm can&apos;t move the spoon that way from this pose.</source>
+        <translation>Aus dieser Position kann der Arm den Löffel nicht in diese Richtung bewegen.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The arm can&apos;t move there.</source>
+        <translation>Der Arm kann sich nicht dorthin bewegen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the disk is full</source>
+        <translation>der Datenträger ist voll</translation>
     </message>
 </context>
 <context>
@@ -1288,22 +1471,23 @@
 <context>
     <name>spoonbot::SettingsScreen</name>
     <message>
-        <location filename="../../ui/settings/settingsscreen.cpp" line="+25"/>
+        <location filename="../../ui/settings/settingsscreen.cpp" line="+27"/>
         <source>Settings message</source>
         <translation>Meldung der Einstellungen</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>Connection</source>
         <translation>Verbindung</translation>
     </message>
     <message>
         <location line="+2"/>
+        <location line="+3"/>
         <source>Robot port</source>
         <translation>Anschluss des Roboters</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+1"/>
         <source>Look again</source>
         <translation>Erneut suchen</translation>
     </message>
@@ -1348,17 +1532,17 @@
         <translation>Roboter:</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Firmware written. Press Connect.</source>
         <translation>Firmware geschrieben. Drücken Sie Verbinden.</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>%1 Press Flash firmware to install the spoonbot firmware.</source>
-        <translation>%1 Drücken Sie Firmware aufspielen, um die spoonbot-Firmware zu installieren.</translation>
+        <location line="+2"/>
+        <source>The firmware was not written. See Details.</source>
+        <translation>Die Firmware wurde nicht geschrieben. Siehe Details.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+11"/>
         <source>Robot configuration</source>
         <translation>Roboterkonfiguration</translation>
     </message>
@@ -1413,23 +1597,33 @@
         <translation>Firmware wird auf %1 geschrieben…</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+16"/>
         <source>Connecting to %1…</source>
         <translation>Verbindung mit %1 wird hergestellt…</translation>
     </message>
     <message>
-        <location line="+14"/>
-        <location line="+10"/>
+        <location line="+2"/>
+        <source>Connected to %1, firmware %2.</source>
+        <translation>Verbunden mit %1, Firmware %2.</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source> Press Flash firmware to install the spoonbot firmware.</source>
+        <translation> Drücken Sie „Firmware aufspielen“, um die spoonbot-Firmware zu installieren.</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <location line="+12"/>
         <source>Not applied: %1</source>
         <translation>Nicht übernommen: %1</translation>
     </message>
     <message>
-        <location line="-1"/>
+        <location line="-2"/>
         <source>Applied and saved to %1. Reconnect the robot to send it.</source>
         <translation>Übernommen und in %1 gespeichert. Verbinden Sie den Roboter neu, um sie zu senden.</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>The built-in robot configuration is in use again.</source>
         <translation>Die eingebaute Roboterkonfiguration wird wieder verwendet.</translation>
     </message>
@@ -1437,7 +1631,7 @@
 <context>
     <name>spoonbot::StopBar</name>
     <message>
-        <location filename="../../ui/stopbar.cpp" line="+43"/>
+        <location filename="../../ui/stopbar.cpp" line="+47"/>
         <source>STOP</source>
         <translation>STOPP</translation>
     </message>
@@ -1482,7 +1676,7 @@
         <translation>Benutzerprofil</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Robot:</source>
         <translation>Roboter:</translation>
     </message>
@@ -1500,17 +1694,17 @@
 <context>
     <name>spoonbot::TeachScreen</name>
     <message>
-        <location filename="../../ui/teach/teachscreen.cpp" line="+45"/>
+        <location filename="../../ui/teach/teachscreen.cpp" line="+46"/>
         <source>Teach message</source>
         <translation>Meldung beim Einlernen</translation>
     </message>
     <message>
         <location line="+25"/>
-        <source>The arm cannot move now: %1</source>
-        <translation>Der Arm kann sich jetzt nicht bewegen: %1</translation>
+        <source>The arm cannot move now.</source>
+        <translation>Der Arm kann sich gerade nicht bewegen.</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+30"/>
         <source>Save this pose</source>
         <translation>Diese Position speichern</translation>
     </message>
@@ -1580,12 +1774,12 @@
         <translation>Test: eine gespeicherte Position anfahren</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>Move to %1</source>
         <translation>%1 anfahren</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
         <source>Home</source>
         <translation>Grundstellung</translation>
     </message>
@@ -1620,12 +1814,28 @@
         <translation>Schale %1</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>Not saved as %1: %2</source>
-        <translation>Nicht als %1 gespeichert: %2</translation>
+        <location line="+5"/>
+        <source>Not saved as %1: the pose does not work for feeding. See Details.</source>
+        <translation>Nicht als %1 gespeichert: Die Position eignet sich nicht zum Essengeben. Siehe Details.</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
+        <source>The %1 pose was not saved: %2. The previous poses are kept.</source>
+        <translation>Nicht als %1 gespeichert: %2. Die bisherigen Positionen bleiben erhalten.</translation>
+    </message>
+    <message>
+        <location line="+17"/>
+        <source>Cannot move to %1.</source>
+        <translation>%1 kann nicht angefahren werden.</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <location line="+2"/>
+        <source>%1 %2</source>
+        <translation>%1 %2</translation>
+    </message>
+    <message>
+        <location line="-45"/>
         <source>Saved as %1.</source>
         <translation>Als %1 gespeichert.</translation>
     </message>
@@ -1634,16 +1844,11 @@
         <source>%1 is not taught yet.</source>
         <translation>%1 ist noch nicht eingelernt.</translation>
     </message>
-    <message>
-        <location line="+5"/>
-        <source>Cannot move to %1: %2</source>
-        <translation>%1 kann nicht angefahren werden: %2</translation>
-    </message>
 </context>
 <context>
     <name>spoonbot::session::FeedingSession</name>
     <message>
-        <location filename="../../core/session/feedingsession.cpp" line="+49"/>
+        <location filename="../../core/session/feedingsession.cpp" line="+59"/>
         <source>Stopped. Press Clear stop when it is safe.</source>
         <translation>Gestoppt. Drücken Sie Stopp aufheben, sobald es sicher ist.</translation>
     </message>
@@ -1674,6 +1879,11 @@
     </message>
     <message>
         <location line="+4"/>
+        <source>The spoon did not get back home after the stop. Take the spoon back or send it home first.</source>
+        <translation>Der Löffel ist nach dem Stopp nicht in die Grundstellung zurückgekehrt. Drücken Sie zuerst „Löffel zurücknehmen“ oder „Zur Grundstellung“.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Choose or create a user profile on the Teach screen.</source>
         <translation>Wählen oder erstellen Sie ein Benutzerprofil unter Einlernen.</translation>
     </message>
@@ -1703,7 +1913,12 @@
         <translation>, </translation>
     </message>
     <message>
-        <location line="+242"/>
+        <location line="+87"/>
+        <source>There is nothing to bring back: the spoon is home.</source>
+        <translation>Es gibt nichts zurückzubringen: Der Löffel ist in der Grundstellung.</translation>
+    </message>
+    <message>
+        <location line="+190"/>
         <source>Not connected</source>
         <translation>Nicht verbunden</translation>
     </message>
@@ -1746,7 +1961,7 @@
 <context>
     <name>spoonbot::session::ProfileStore</name>
     <message>
-        <location filename="../../core/session/profilestore.cpp" line="+58"/>
+        <location filename="../../core/session/profilestore.cpp" line="+59"/>
         <source>%1: cannot read: %2</source>
         <translation>%1: kann nicht gelesen werden: %2</translation>
     </message>
@@ -1766,13 +1981,7 @@
         <translation>%1: Der Profilordner kann nicht angelegt werden</translation>
     </message>
     <message>
-        <location line="+3"/>
-        <location line="+3"/>
-        <source>%1: cannot write: %2</source>
-        <translation>%1: kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
-        <location line="+50"/>
+        <location line="+53"/>
         <source>%1: cannot delete</source>
         <translation>%1: kann nicht gelöscht werden</translation>
     </message>
