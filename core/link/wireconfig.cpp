@@ -30,8 +30,7 @@ Result<proto::JointConfig> toJointConfig(const RobotModel &model, int joint)
     config.maxPulseUs = roundU16(servo.maxPulseUs);
     config.minAngleCdeg = toCdeg(limits.minDeg);
     config.maxAngleCdeg = toCdeg(limits.maxDeg);
-    config.maxVelocityCdegS =
-        roundU16(std::min(limits.maxVelocityDegS, kWireVelocityLimitDegS) * kCdegPerDeg);
+    config.maxVelocityCdegS = roundU16(limits.maxVelocityDegS * kCdegPerDeg);
 
     const proto::Code check = proto::checkJointConfig(config);
     if (check == proto::Code::Ok)

@@ -7,12 +7,9 @@
 
 namespace spoonbot {
 
-//! Widest velocity limit CONFIG accepts [deg/s].
-inline constexpr double kWireVelocityLimitDegS = 600.0;
-
-//! The wire configuration of `joint` (0-based): the model's calibration and limits, the
-//! velocity limit capped at what CONFIG carries. ConfigInvalid, naming the joint and the
-//! field, when the result fails the firmware's own checks (e.g. a range beyond ±320 deg).
+//! The wire configuration of `joint` (0-based): the model's calibration and limits, as they
+//! are (robot validation already refuses what CONFIG cannot carry). ConfigInvalid, naming the
+//! joint and the field, when the result fails the firmware's own checks.
 Result<proto::JointConfig> toJointConfig(const RobotModel &model, int joint);
 
 } // namespace spoonbot

@@ -123,12 +123,7 @@ bool JointConfig::operator==(const JointConfig &other) const
 
 Code checkJointConfig(const JointConfig &c)
 {
-    const uint16_t kPulseFloorUs = 400;
-    const uint16_t kPulseCeilingUs = 2600;
-    const int16_t kAngleBoundCdeg = 32000; // ±320 deg: room for joints that turn past 180
-    const uint16_t kVelocityFloorCdegS = 50; // one 0.01 deg step per 20 ms period
-    const uint16_t kVelocityCeilingCdegS = 60000;
-    if (c.minPulseUs < kPulseFloorUs || c.maxPulseUs > kPulseCeilingUs
+    if (c.minPulseUs < kConfigPulseFloorUs || c.maxPulseUs > kConfigPulseCeilingUs
         || c.minPulseUs >= c.maxPulseUs || c.zeroPulseUs < c.minPulseUs
         || c.zeroPulseUs > c.maxPulseUs)
         return Code::ConfigPulse;
@@ -136,10 +131,10 @@ Code checkJointConfig(const JointConfig &c)
         return Code::ConfigScale;
     if (c.direction != 1 && c.direction != -1)
         return Code::ConfigDirection;
-    if (c.minAngleCdeg < -kAngleBoundCdeg || c.maxAngleCdeg > kAngleBoundCdeg
+    if (c.minAngleCdeg < -kConfigAngleBoundCdeg || c.maxAngleCdeg > kConfigAngleBoundCdeg
         || c.minAngleCdeg >= c.maxAngleCdeg)
         return Code::ConfigAngle;
-    if (c.maxVelocityCdegS < kVelocityFloorCdegS || c.maxVelocityCdegS > kVelocityCeilingCdegS)
+    if (c.maxVelocityCdegS < kConfigVelocityFloorCdegS || c.maxVelocityCdegS > kConfigVelocityCeilingCdegS)
         return Code::ConfigVelocity;
     return Code::Ok;
 }

@@ -53,6 +53,14 @@ struct JointConfig
     bool operator==(const JointConfig &other) const;
 };
 
+//! What CONFIG carries and the firmware accepts (PROTOCOL.md); the host's robot-file
+//! validation refuses a model outside them rather than change it on the way.
+constexpr uint16_t kConfigPulseFloorUs = 400;
+constexpr uint16_t kConfigPulseCeilingUs = 2600;
+constexpr int16_t kConfigAngleBoundCdeg = 32000;     //!< ±320 deg: room for joints that turn past 180
+constexpr uint16_t kConfigVelocityFloorCdegS = 50;   //!< one 0.01 deg step per 20 ms period
+constexpr uint16_t kConfigVelocityCeilingCdegS = 60000;
+
 //! Validates one joint's configuration (ranges of PROTOCOL.md): Ok or a Config* code.
 Code checkJointConfig(const JointConfig &config);
 

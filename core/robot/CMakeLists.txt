@@ -11,6 +11,7 @@ add_library(spoonbot_robot STATIC
     ${spoonbot_robot_resources}
 )
 add_library(spoonbot::robot ALIAS spoonbot_robot)
-target_link_libraries(spoonbot_robot PUBLIC spoonbot_common spoonbot_storage Qt6::Core)
+# protocol: the ranges CONFIG carries, so a model the firmware would refuse is refused here.
+target_link_libraries(spoonbot_robot PUBLIC spoonbot_common spoonbot_storage Qt6::Core PRIVATE spoonbot_protocol)
 spoonbot_set_warnings(spoonbot_robot)
 target_link_libraries(spoonbot_core INTERFACE spoonbot_robot)

@@ -1,6 +1,7 @@
 #include "robot/robotvalidation.h"
 
 #include "common/numberformat.h"
+#include "protocol/messages.h"
 
 #include <cmath>
 #include <string>
@@ -44,6 +45,22 @@ Status positive(const std::string &path, double value, const char *unit, int joi
     return invalid(path, valueText(value, unit) + "; must be > 0", joint);
 }
 
+// What CONFIG can carry to the firmware, in the model's units.
+constexpr double kCdegPerDeg = 100.0;
+constexpr double kFirmwareAngleBoundDeg = proto::kConfigAngleBoundCdeg / kCdegPerDeg;
+constexpr double kFirmwareVelocityFloorDegS = proto::kConfigVelocityFloorCdegS / kCdegPerDeg;
+constexpr double kFirmwareVelocityCeilingDegS = proto::kConfigVelocityCeilingCdegS / kCdegPerDeg;
+
+//! `value` within [low, high] `unit`, the range the firmware accepts: a model it would refuse,
+//! or that the host would have to change on the way, is refused here.
+Status withinFirmware(const std::string &path, double value, double low, double high, const char *unit, int joint)
+{
+    if (value >= low && value <= high)
+        return Done{};
+    return invalid(path, valueText(value, unit) + "; the firmware accepts " + formatNumber(low) + " to "
+                             + formatNumber(high) + " " + unit, joint);
+}
+
 Status unitVector(const std::string &path, const Eigen::Vector3d &v)
 {
     if (!v.allFinite())
@@ -78,7 +95,15 @@ Status validateLimits(const JointLimits &l, const std::string &path, int joint)
         return invalid(path + ".max_deg", valueText(l.maxDeg, "deg") + "; the range from min_deg ("
                                               + formatNumber(l.minDeg) + " deg) must not exceed 360 deg",
                        joint);
+    for (const auto &[field, value] : {std::pair{".min_deg", l.minDeg}, std::pair{".max_deg", l.maxDeg}}) {
+        if (auto s = withinFirmware(path + field, value, -kFirmwareAngleBoundDeg, kFirmwareAngleBoundDeg, "deg", joint); !s)
+            return s;
+    }
     if (auto s = positive(path + ".max_velocity_deg_s", l.maxVelocityDegS, "deg/s", joint); !s)
+        return s;
+    if (auto s = withinFirmware(path + ".max_velocity_deg_s", l.maxVelocityDegS, kFirmwareVelocityFloorDegS,
+                                kFirmwareVelocityCeilingDegS, "deg/s", joint);
+        !s)
         return s;
     if (auto s = positive(path + ".max_accel_deg_s2", l.maxAccelDegS2, "deg/s^2", joint); !s)
         return s;
@@ -96,6 +121,14 @@ Status validateServo(const ServoCalibration &c, const JointLimits &l, const std:
     if (auto s = positive(path + ".min_pulse_us", c.minPulseUs, "us", joint); !s)
         return s;
     if (auto s = finite(path + ".max_pulse_us", c.maxPulseUs, "us", joint); !s)
+        return s;
+    if (auto s = withinFirmware(path + ".min_pulse_us", c.minPulseUs, proto::kConfigPulseFloorUs,
+                                proto::kConfigPulseCeilingUs, "us", joint);
+        !s)
+        return s;
+    if (auto s = withinFirmware(path + ".max_pulse_us", c.maxPulseUs, proto::kConfigPulseFloorUs,
+                                proto::kConfigPulseCeilingUs, "us", joint);
+        !s)
         return s;
     if (c.minPulseUs >= c.maxPulseUs)
         return invalid(path + ".min_pulse_us", valueText(c.minPulseUs, "us") + "; must be < max_pulse_us ("

@@ -93,6 +93,15 @@ private slots:
                                         << "joints[3].limits.min_deg is 90 deg; must be < max_deg";
         QTest::newRow("range over 360") << "joints/0/limits/min_deg" << QByteArray("-200") << 0
                                         << "joints[0].limits.max_deg is 185 deg; the range from min_deg (-200 deg)";
+        // What CONFIG cannot carry is refused, not changed on the way to the firmware.
+        QTest::newRow("velocity beyond the wire") << "joints/2/limits/max_velocity_deg_s" << QByteArray("800") << 2
+            << "joints[2].limits.max_velocity_deg_s is 800 deg/s; the firmware accepts 0.5 to 600 deg/s";
+        QTest::newRow("velocity below the wire") << "joints/1/limits/max_velocity_deg_s" << QByteArray("0.2") << 1
+            << "joints[1].limits.max_velocity_deg_s is 0.2 deg/s; the firmware accepts 0.5 to 600 deg/s";
+        QTest::newRow("pulse below the firmware") << "joints/1/servo/min_pulse_us" << QByteArray("300") << 1
+            << "joints[1].servo.min_pulse_us is 300 us; the firmware accepts 400 to 2600 us";
+        QTest::newRow("pulse above the firmware") << "joints/3/servo/max_pulse_us" << QByteArray("2700") << 3
+            << "joints[3].servo.max_pulse_us is 2700 us; the firmware accepts 400 to 2600 us";
         QTest::newRow("zero accel") << "joints/1/limits/max_accel_deg_s2" << QByteArray("0") << 1
                                     << "joints[1].limits.max_accel_deg_s2 is 0 deg/s^2; must be > 0";
         QTest::newRow("negative jerk") << "joints/4/limits/max_jerk_deg_s3" << QByteArray("-1e4") << 4
@@ -174,6 +183,18 @@ private slots:
         m = defaultRobotModel();
         m.homeDeg[2] = std::numeric_limits<double>::quiet_NaN();
         QCOMPARE(validateRobotModel(m).error().joint, 2);
+    }
+
+    void anglesBeyondWhatConfigCarriesAreRejected()
+    {
+        // A range under 360 deg can still end past the ±320 deg CONFIG carries.
+        RobotModel m = defaultRobotModel();
+        m.limits[0].minDeg = 0.0;
+        m.limits[0].maxDeg = 330.0;
+        const Status s = validateRobotModel(m);
+        QVERIFY(!s);
+        QCOMPARE(s.error().message, std::string("joints[0].limits.max_deg is 330 deg; the firmware accepts -320 to 320 deg"));
+        QCOMPARE(s.error().joint, 0);
     }
 };
 
