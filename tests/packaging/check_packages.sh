@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Every file the configure step found (the *_DIR, include, library and program entries of each
-# CMakeCache.txt under BUILD_DIR) belongs to a Debian package that PACKAGES_TXT installs:
+# Every file the build found on the system (config directories, programs, include directories
+# and libraries; see found_paths) belongs to a Debian package that PACKAGES_TXT installs:
 # listed there, or a hard dependency of a listed one. CI installs that list without recommends
 # on a fresh machine, so a package present here only by hand or as a Recommends fails here
 # first, by name.
