@@ -15,6 +15,7 @@
 #include "protocol/messages.h"
 #include "robot/robotmodel.h"
 
+#include <QByteArray>
 #include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
@@ -92,8 +93,12 @@ private:
     void serviceConnecting(qint64 now);
 
     // robotlinkframes.cpp: sending, replies and losses.
+    //! The wire bytes (COBS + CRC) of the next frame, numbered m_txSeq; the one place frames are encoded.
+    QByteArray encodeNextFrame(proto::MsgType type, const std::uint8_t *body, std::uint8_t length) const;
     std::uint16_t sendFrame(proto::MsgType type, const std::uint8_t *body, std::uint8_t length,
                             InFlightFrame record);
+    //! Sends wire bytes from encodeNextFrame() and records them in flight.
+    std::uint16_t sendEncoded(proto::MsgType type, const QByteArray &wire, InFlightFrame record);
     void sendCommand(proto::MsgType type, int attempt = 1);
     void onAnswered(const InFlightFrame &frame, proto::State firmware, proto::Code error,
                     std::uint16_t nextSeq);

@@ -39,18 +39,29 @@ QString typeName(proto::MsgType type)
 
 } // namespace
 
-std::uint16_t RobotLink::sendFrame(proto::MsgType type, const std::uint8_t *body, std::uint8_t length,
-                                   InFlightFrame record)
+QByteArray RobotLink::encodeNextFrame(proto::MsgType type, const std::uint8_t *body, std::uint8_t length) const
 {
     std::uint8_t wire[proto::kMaxWireFrameBytes];
     const std::uint16_t wireBytes = proto::encodeFrame(type, m_txSeq, body, length, wire, sizeof wire);
+    return QByteArray(reinterpret_cast<const char *>(wire), wireBytes);
+}
+
+std::uint16_t RobotLink::sendFrame(proto::MsgType type, const std::uint8_t *body, std::uint8_t length,
+                                   InFlightFrame record)
+{
+    return sendEncoded(type, encodeNextFrame(type, body, length), record);
+}
+
+std::uint16_t RobotLink::sendEncoded(proto::MsgType type, const QByteArray &wire, InFlightFrame record)
+{
+    const auto wireBytes = static_cast<std::uint16_t>(wire.size());
     record.seq = m_txSeq++;
     record.type = type;
     record.wireBytes = wireBytes;
     record.sentMs = m_lastSentMs = nowMs();
     m_window.add(record);
     m_peakInFlightBytes = std::max<int>(m_peakInFlightBytes, m_window.bytes());
-    m_transport->write(QByteArray(reinterpret_cast<const char *>(wire), wireBytes));
+    m_transport->write(wire);
     return wireBytes;
 }
 

@@ -4,7 +4,6 @@
 #include "link/linkconstants.h"
 #include "link/planvalidation.h"
 #include "link/robotlink.h"
-#include "protocol/frameencoder.h"
 
 #include <cmath>
 #include <sstream>
@@ -102,15 +101,14 @@ void RobotLink::pump()
         const proto::Setpoints batch = m_stream.nextBatch(static_cast<std::uint8_t>(m_info.maxSetpointsPerFrame));
         std::uint8_t body[proto::kMaxBodyBytes];
         const std::uint8_t length = batch.pack(body);
-        std::uint8_t wire[proto::kMaxWireFrameBytes];
-        const std::uint16_t wireBytes =
-            proto::encodeFrame(proto::MsgType::Setpoints, m_txSeq, body, length, wire, sizeof wire);
-        if (!m_window.fits(static_cast<std::uint16_t>(wireBytes + kStopReserveBytes), batch.count))
+        // Encoded once: the window needs its wire size before it is sent.
+        const QByteArray wire = encodeNextFrame(proto::MsgType::Setpoints, body, length);
+        if (!m_window.fits(static_cast<std::uint16_t>(wire.size() + kStopReserveBytes), batch.count))
             break;
         InFlightFrame record;
         record.setpoints = batch.count;
         record.firstSeq = batch.firstSeq;
-        sendFrame(proto::MsgType::Setpoints, body, length, record);
+        sendEncoded(proto::MsgType::Setpoints, wire, record);
         m_stream.advance(batch.count);
     }
     if (!m_startSent && m_stream.acknowledged() >= std::min(m_stream.size(), kPrefillSetpoints)) {
