@@ -65,7 +65,6 @@ Result<std::vector<JointVector>> CartesianLinePlanner::solveNodes(const Cartesia
         Result<JointVector> q = m_ik.cartToJnt(target, seed);
         if (!q)
             return lineError(in, q.error(), where());
-        m_lastFallbacks += m_ik.lastUsedFallback() ? 1 : 0;
         const double step = (*q - nodes.back()).cwiseAbs().maxCoeff();
         stepTooLarge = step > kMaxNodeStepDeg;
         if (stepTooLarge) {
@@ -110,8 +109,6 @@ std::pair<double, double> CartesianLinePlanner::deviation(const CartesianPiece &
 
 Result<CartesianPiece> CartesianLinePlanner::planLine(const CartesianLineInput &in)
 {
-    m_lastNodeCount = 0;
-    m_lastFallbacks = 0;
     if (!in.startDeg.allFinite() || !in.goalMm.allFinite())
         return Error{ErrorCode::InvalidArgument, in.name + ": start or goal is not a number"};
     if (!stopsAtRest(in.profile)) {
@@ -140,7 +137,6 @@ Result<CartesianPiece> CartesianLinePlanner::planLine(const CartesianLineInput &
         CartesianPiece piece(std::move(nodes).value(), lengthMm, *timing);
         const auto [offMm, offDeg] = deviation(piece, start, direction);
         if (offMm <= kLineToleranceMm && offDeg <= kPitchToleranceDeg) {
-            m_lastNodeCount = intervals + 1;
             JointPlan check;
             check.append(in.name, piece);
             const std::vector<LimitViolation> violations = findLimitViolations(check, m_limits);

@@ -59,9 +59,6 @@ public:
     //! Joint limits the lines must keep (the model's by default).
     void setJointLimits(const std::array<JointLimits, kJointCount> &limits) { m_limits = limits; }
     IkSolverSpoonLocal &ik() { return m_ik; }
-    //! Nodes and global-IK fallbacks of the last line (diagnostics).
-    int lastNodeCount() const { return m_lastNodeCount; }
-    int lastFallbacks() const { return m_lastFallbacks; }
 
 private:
     //! `stepTooLarge`: it failed on a joint step above kMaxNodeStepDeg (more nodes may help).
@@ -73,8 +70,6 @@ private:
 
     IkSolverSpoonLocal m_ik;
     std::array<JointLimits, kJointCount> m_limits{};
-    int m_lastNodeCount = 0;
-    int m_lastFallbacks = 0;
 };
 
 } // namespace spoonbot

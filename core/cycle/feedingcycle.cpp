@@ -299,7 +299,6 @@ Result<FeedingPlan> FeedingCyclePlanner::plan(const FeedingPoses &poses, const C
     const SpeedSettings speed = speedSettings(p.preset);
     const PathLimits approach = approachLimits(p);
     const BowlPose &bowl = poses.bowls[static_cast<std::size_t>(p.bowl)];
-    m_aboveBowlDeg = t->aboveDeg;
 
     FeedingPlan out;
     JointPlan &plan = out.plan;

@@ -60,9 +60,6 @@ public:
     Result<JointPlan> planBack(const FeedingPoses &poses, const CycleParameters &parameters,
                                const JointVector &fromDeg, StopPlace place);
 
-    //! The bowl pose solved level (the start of the dip) [deg], from the last plan().
-    const JointVector &lastAboveBowlDeg() const { return m_aboveBowlDeg; }
-
 private:
     //! The cycle's poses solved: home, above the bowl (level), the mouth and the approach start.
     struct Targets
@@ -88,7 +85,6 @@ private:
     CartesianLinePlanner m_lines;
     IkSolverSpoonSearch m_ik;
     JacobianSolverDh m_jacobian;
-    JointVector m_aboveBowlDeg = JointVector::Zero();
 };
 
 } // namespace spoonbot

@@ -56,9 +56,8 @@ bool IkSolverSpoonLocal::withinLimits(const JointVector &qDeg) const
 
 Result<JointVector> IkSolverSpoonLocal::cartToJnt(const SpoonTarget &target, const JointVector &seedDeg)
 {
-    m_lastUsedFallback = false;
     JointVector q = seedDeg;
-    for (m_lastIterations = 0; m_lastIterations <= kMaxIterations; ++m_lastIterations) {
+    for (int iteration = 0; iteration <= kMaxIterations; ++iteration) {
         // One FK per step gives both the residual and the Jacobian.
         LinkFrames frames;
         m_fk.jntToFrames(q, frames);
@@ -67,7 +66,7 @@ Result<JointVector> IkSolverSpoonLocal::cartToJnt(const SpoonTarget &target, con
         error.head<3>() = target.tipMm - pose.tipMm;
         error[3] = degToRad(pitchDifferenceDeg(target.pitchDeg, pose.pitchDeg));
         const bool converged = error.head<3>().norm() < kToleranceMm && std::abs(radToDeg(error[3])) < kToleranceDeg;
-        if ((converged && !withinLimits(q)) || (!converged && m_lastIterations == kMaxIterations))
+        if ((converged && !withinLimits(q)) || (!converged && iteration == kMaxIterations))
             break;
         taskJacobian(frames, pose, m_lastJacobian);
         if (converged)
@@ -77,7 +76,6 @@ Result<JointVector> IkSolverSpoonLocal::cartToJnt(const SpoonTarget &target, con
         const Eigen::Matrix<double, kJointCount, 1> stepRad = J.transpose() * JJt.llt().solve(error);
         q += stepRad * (180.0 / kPi);
     }
-    m_lastUsedFallback = true;
     Result<JointVector> global = m_global.cartToJnt(target, seedDeg);
     if (global)
         jntToTaskJac(*global, m_lastJacobian);

@@ -34,10 +34,6 @@ public:
 
     //! Task Jacobian at the last solution returned.
     const SpoonTaskJacobian &lastTaskJacobian() const { return m_lastJacobian; }
-    //! Newton steps of the last solve (0 if the seed already fitted).
-    int lastIterations() const { return m_lastIterations; }
-    //! The last solve needed the global solver.
-    bool lastUsedFallback() const { return m_lastUsedFallback; }
     const FkSolverDh &fk() const { return m_fk; }
 
 private:
@@ -49,8 +45,6 @@ private:
     IkSolverSpoonSearch m_global;
     std::array<JointLimits, kJointCount> m_limits{};
     SpoonTaskJacobian m_lastJacobian = SpoonTaskJacobian::Zero();
-    int m_lastIterations = 0;
-    bool m_lastUsedFallback = false;
 };
 
 //! Signed pitch difference a - b wrapped into (-180, 180] [deg].

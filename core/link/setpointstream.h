@@ -41,7 +41,6 @@ public:
     std::size_t sent() const { return m_sent; }
     std::size_t acknowledged() const { return m_acked; }
     bool allSent() const { return m_sent >= size(); }
-    bool allAcknowledged() const { return m_acked >= size(); }
 
     //! The wire value of setpoint `index` [0.01 deg].
     const std::array<std::int16_t, kJointCount> &cdeg(std::size_t index) const { return m_cdeg[index]; }

@@ -70,7 +70,7 @@ void SimulatedRobot::stepOneMs()
         for (int i = 0; i < 3; ++i)
             accel[static_cast<std::size_t>(i)] =
                 static_cast<std::int16_t>(std::clamp(std::lround(m_imu.accelMg()[i]), -32768L, 32767L));
-        m_platform.setImu(m_imuPresent, accel);
+        m_platform.setImu(true, accel); // the simulated arm always has its IMU
         m_controller->servoTick();
         m_controller->poll();
         emit servoTicked();

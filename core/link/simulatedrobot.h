@@ -49,8 +49,6 @@ public:
     void startRealTime();
     void stopRealTime();
 
-    void setImuPresent(bool present) { m_imuPresent = present; }
-
     std::uint32_t nowMs() const { return m_nowMs; } //!< [ms] emulated time since construction
     proto::State firmwareState() const { return m_controller->state(); }
     bool servosPowered() const { return m_controller->servosPowered(); }
@@ -78,7 +76,6 @@ private:
     std::unique_ptr<fw::Controller> m_controller;
     std::array<ServoModel, kJointCount> m_servos{};
     ImuSynth m_imu;
-    bool m_imuPresent = true;
     std::deque<std::uint8_t> m_wire;   //!< host bytes still on the wire
     double m_rxCredit = 0.0;           //!< [bytes] UART budget carried between steps
     double m_txCredit = 0.0;           //!< [bytes]

@@ -123,7 +123,7 @@ private slots:
         session.setProfile(profile);
         QVERIFY(bench.connect());
         screen->switchInput().setMode(static_cast<SwitchMode>(mode));
-        QCOMPARE(screen->selectedBowl(), 0);
+        QVERIFY(screen->bowlButton(0)->isChecked());
 
         const auto next = [&] {
             if (mode == int(SwitchMode::TwoSwitch))
@@ -132,17 +132,17 @@ private slots:
                 QTest::qWait(kScanIntervalMs + kScanIntervalMs / 4);
         };
         next();
-        QCOMPARE(screen->selectedBowl(), 2);
+        QVERIFY(screen->bowlButton(2)->isChecked());
         next();
-        QCOMPARE(screen->selectedBowl(), 0);
+        QVERIFY(screen->bowlButton(0)->isChecked());
         next();
-        QCOMPARE(screen->selectedBowl(), 2);
+        QVERIFY(screen->bowlButton(2)->isChecked());
         // The feeding switch feeds the chosen bowl, whatever has the focus.
         test::findNamed<QComboBox>(screen, QStringLiteral("Speed"))->setFocus();
         typeKey(bench.window.get(), mode == int(SwitchMode::TwoSwitch) ? Qt::Key_Return : Qt::Key_Space);
         QCOMPARE(session.state(), SessionState::Moving);
         QVERIFY(!QApplication::activePopupWidget());
-        QCOMPARE(screen->selectedBowl(), 2);
+        QVERIFY(screen->bowlButton(2)->isChecked());
     }
 };
 

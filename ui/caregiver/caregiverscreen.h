@@ -32,8 +32,7 @@ class CaregiverScreen : public QWidget
 public:
     explicit CaregiverScreen(session::FeedingSession &session, QWidget *parent = nullptr);
 
-    //! 0-based bowl chosen now.
-    int selectedBowl() const { return m_bowl; }
+    //! Chooses 0-based `bowl`; its button shows checked.
     void selectBowl(int bowl);
 
     QPushButton *feedButton() const { return m_feed; }
