@@ -1,6 +1,7 @@
 add_library(spoonbot_common STATIC
     error.cpp error.h
     goldensection.h
+    gravity.h
     numberformat.cpp numberformat.h
     types.h
 )

@@ -1,6 +1,8 @@
 #pragma once
 // Basic value types shared by the whole planning core. No Qt here.
 
+#include "protocol/protocol.h"
+
 #include <Eigen/Core>
 
 #include <array>
@@ -8,8 +10,8 @@
 
 namespace spoonbot {
 
-//! Number of joints of the arm (T-R-R-R-R).
-inline constexpr int kJointCount = 5;
+//! Number of joints of the arm (T-R-R-R-R); the wire protocol's, so host and firmware agree.
+inline constexpr int kJointCount = proto::kJointCount;
 
 //! One value per joint. Unit depends on use: [deg], [deg/s], [deg/s^2], [deg/s^3], [deg/s^4].
 using JointVector = Eigen::Matrix<double, kJointCount, 1>;

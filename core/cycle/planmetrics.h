@@ -2,11 +2,12 @@
 // Delivery quality of any plan, sampled densely.
 //
 // Spill angle: the food in the spoon feels the specific force f = a_tip - g, with g =
-// (0, 0, -9.81) m/s^2 (base z up). At rest f = +9.81 m/s^2 straight up, along a level
+// (0, 0, -kGravityMS2) (base z up). At rest f = +kGravityMS2 straight up, along a level
 // spoon's up-normal: spill angle 0. The spill angle is the angle between the spoon's
 // up-normal and f; food stays in the spoon while it is small. Tilt is the angle between
 // the up-normal and the vertical.
 
+#include "common/gravity.h"
 #include "cycle/jointplan.h"
 #include "robot/robotmodel.h"
 #include "trajectory/metrics.h"
@@ -16,7 +17,6 @@
 
 namespace spoonbot {
 
-inline constexpr double kGravityMS2 = 9.81;             //!< [m/s^2]
 inline constexpr double kDefaultMetricsRateHz = 500.0;  //!< [Hz] sampling of the task-space metrics
 
 struct PhaseMetrics

@@ -14,9 +14,6 @@
 
 namespace spoonbot::link {
 
-//! Standard gravity [mm/s^2]; base z is up.
-inline constexpr double kGravityMmS2 = 9806.65;
-
 class ImuSynth
 {
 public:

@@ -3,6 +3,7 @@
 // screen's measured-vs-planned view: the firmware's commanded angles and the IMU's specific
 // force in m/s². A STOP, fault or disconnect ends the recording without a result.
 
+#include "common/gravity.h"
 #include "compare/measuredsample.h"
 #include "link/robotlink.h"
 
@@ -13,8 +14,8 @@
 
 namespace spoonbot::session {
 
-//! [m/s^2] per [mg] of the IMU (standard gravity / 1000).
-inline constexpr double kMs2PerMg = 9.80665e-3;
+//! [m/s^2] per [mg] of the IMU.
+inline constexpr double kMs2PerMg = kGravityMS2 / 1000.0;
 
 //! One telemetry report as a measured sample at plan time `tS` [s].
 MeasuredSample toMeasuredSample(const link::Telemetry &telemetry, double tS);
