@@ -4,6 +4,7 @@ add_library(spoonbot_cycle STATIC
     cartesianline.cpp cartesianline.h
     cartesianpiece.cpp cartesianpiece.h
     cycleinput.cpp cycleinput.h
+    cyclephase.cpp cyclephase.h
     feedingcycle.cpp feedingcycle.h
     holdpiece.h
     iksolverspoonlocal.cpp iksolverspoonlocal.h

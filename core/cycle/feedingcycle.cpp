@@ -154,14 +154,16 @@ Eigen::Vector3d heading(const SpoonPose &pose)
 
 bool isCarryingPhase(const std::string &phase)
 {
-    return phase == "lift" || phase == "transit" || phase == "approach" || phase == "dwell";
+    const std::optional<CyclePhase> p = cyclePhaseFromName(phase);
+    return p == CyclePhase::Lift || p == CyclePhase::Transit || p == CyclePhase::Approach || p == CyclePhase::Dwell;
 }
 
 StopPlace stopPlaceOf(const std::string &phase)
 {
-    if (phase == "dip" || phase == "scoop" || phase == "lift")
+    const std::optional<CyclePhase> p = cyclePhaseFromName(phase);
+    if (p == CyclePhase::Dip || p == CyclePhase::Scoop || p == CyclePhase::Lift)
         return StopPlace::InBowl;
-    if (phase == "approach" || phase == "dwell" || phase == "retreat")
+    if (p == CyclePhase::Approach || p == CyclePhase::Dwell || p == CyclePhase::Retreat)
         return StopPlace::OnApproach;
     return StopPlace::Free;
 }
@@ -194,7 +196,7 @@ Result<JointVector> FeedingCyclePlanner::level(const JointVector &taughtDeg, con
     return q;
 }
 
-Status FeedingCyclePlanner::line(JointPlan &plan, const char *phase, const JointVector &startDeg,
+Status FeedingCyclePlanner::line(JointPlan &plan, CyclePhase phase, const JointVector &startDeg,
                                  const Eigen::Vector3d &goalMm, const ProfileSpec &profile, const PathLimits &limits,
                                  JointVector &endDeg)
 {
@@ -203,16 +205,16 @@ Status FeedingCyclePlanner::line(JointPlan &plan, const char *phase, const Joint
     in.goalMm = goalMm;
     in.profile = profile;
     in.limits = limits;
-    in.name = phase;
+    in.name = phaseName(phase);
     Result<CartesianPiece> piece = m_lines.planLine(in);
     if (!piece)
         return piece.error();
     endDeg = piece->nodesDeg().back();
-    plan.append(phase, std::move(piece).value(), isCarryingPhase(phase));
+    plan.append(in.name, std::move(piece).value(), isCarryingPhase(in.name));
     return Done{};
 }
 
-Status FeedingCyclePlanner::joints(JointPlan &plan, const char *phase, const JointVector &fromDeg,
+Status FeedingCyclePlanner::joints(JointPlan &plan, CyclePhase phase, const JointVector &fromDeg,
                                    const JointVector &toDeg, const CycleParameters &parameters)
 {
     ViaInput in;
@@ -220,11 +222,11 @@ Status FeedingCyclePlanner::joints(JointPlan &plan, const char *phase, const Joi
     in.mode = parameters.mode;
     in.profile = parameters.profile;
     in.limits = m_scaledLimits;
-    in.phase = phase;
-    in.carrying = isCarryingPhase(phase);
+    in.phase = phaseName(phase);
+    in.carrying = isCarryingPhase(in.phase);
     Result<JointPlan> leg = planVia(in);
     if (!leg)
-        return prefixed(phase, leg.error());
+        return prefixed(phaseName(phase), leg.error());
     // A uniform time stretch k divides tip speed by k and tip acceleration by k^2.
     const TipPeaks tip = tipPeaks(*leg, m_jacobian);
     const double allowedAccelMmS2 =
@@ -236,7 +238,7 @@ Status FeedingCyclePlanner::joints(JointPlan &plan, const char *phase, const Joi
     if (stretch > 1.0) {
         leg = slowed(*leg, in, stretch);
         if (!leg)
-            return prefixed(phase, leg.error());
+            return prefixed(phaseName(phase), leg.error());
     }
     plan.append(*leg);
     return Done{};
@@ -302,37 +304,37 @@ Result<FeedingPlan> FeedingCyclePlanner::plan(const FeedingPoses &poses, const C
 
     FeedingPlan out;
     JointPlan &plan = out.plan;
-    if (Status s = joints(plan, "to_bowl", t->homeDeg, t->aboveDeg, p); !s)
+    if (Status s = joints(plan, CyclePhase::ToBowl, t->homeDeg, t->aboveDeg, p); !s)
         return s.error();
     JointVector q = t->aboveDeg;
     const Eigen::Vector3d down(0.0, 0.0, -bowl.dipDepthMm);
     const SpoonPose abovePose = m_lines.ik().fk().jntToSpoon(t->aboveDeg);
     if (bowl.dipDepthMm > 0.0) {
-        if (Status s = line(plan, "dip", q, abovePose.tipMm + down, p.profile, speed.bowlPath, q); !s)
+        if (Status s = line(plan, CyclePhase::Dip, q, abovePose.tipMm + down, p.profile, speed.bowlPath, q); !s)
             return s.error();
     }
     const Eigen::Vector3d scoopEndMm = abovePose.tipMm + down + bowl.scoopLengthMm * heading(abovePose);
     if (bowl.scoopLengthMm > 0.0) {
-        if (Status s = line(plan, "scoop", q, scoopEndMm, p.profile, speed.bowlPath, q); !s)
+        if (Status s = line(plan, CyclePhase::Scoop, q, scoopEndMm, p.profile, speed.bowlPath, q); !s)
             return s.error();
     }
     if (bowl.dipDepthMm > 0.0) {
-        if (Status s = line(plan, "lift", q, scoopEndMm - down, p.profile, speed.bowlPath, q); !s)
+        if (Status s = line(plan, CyclePhase::Lift, q, scoopEndMm - down, p.profile, speed.bowlPath, q); !s)
             return s.error();
     }
-    if (Status s = joints(plan, "transit", q, t->approachStartDeg, p); !s)
+    if (Status s = joints(plan, CyclePhase::Transit, q, t->approachStartDeg, p); !s)
         return s.error();
-    if (Status s = line(plan, "approach", t->approachStartDeg, t->mouthPose.tipMm, p.profile, approach, q); !s)
+    if (Status s = line(plan, CyclePhase::Approach, t->approachStartDeg, t->mouthPose.tipMm, p.profile, approach, q); !s)
         return s.error();
 
     JointPlan retreat;
     JointVector back = q;
-    if (Status s = line(retreat, "retreat", q, t->approachMm, p.profile, approach, back); !s)
+    if (Status s = line(retreat, CyclePhase::Retreat, q, t->approachMm, p.profile, approach, back); !s)
         return s.error();
-    if (Status s = joints(retreat, "return", back, t->homeDeg, p); !s)
+    if (Status s = joints(retreat, CyclePhase::Return, back, t->homeDeg, p); !s)
         return s.error();
     if (p.dwellS > 0.0) {
-        plan.append("dwell", HoldPiece(q, p.dwellS), true);
+        plan.append(phaseName(CyclePhase::Dwell), HoldPiece(q, p.dwellS), true);
         plan.append(retreat);
     } else {
         out.afterContinue = std::move(retreat);
@@ -357,12 +359,12 @@ Result<JointPlan> FeedingCyclePlanner::planBack(const FeedingPoses &poses, const
         const bool inBowl = place == StopPlace::InBowl;
         const Eigen::Vector3d clearMm = inBowl ? Eigen::Vector3d(tipMm.x(), tipMm.y(), aboveZMm) : t->approachMm;
         if ((clearMm - tipMm).norm() > kMinBackLineMm) {
-            const char *phase = inBowl ? "lift" : "retreat";
+            const CyclePhase phase = inBowl ? CyclePhase::Lift : CyclePhase::Retreat;
             if (Status s = line(out, phase, fromDeg, clearMm, p.profile, approachLimits(p), q); !s)
                 return s.error();
         }
     }
-    if (Status s = joints(out, "return", q, t->homeDeg, p); !s)
+    if (Status s = joints(out, CyclePhase::Return, q, t->homeDeg, p); !s)
         return s.error();
     return out;
 }

@@ -19,6 +19,7 @@
 #include "common/error.h"
 #include "cycle/cartesianline.h"
 #include "cycle/cycleinput.h"
+#include "cycle/cyclephase.h"
 #include "cycle/jointplan.h"
 #include "kinematics/jacobiansolverdh.h"
 #include "robot/robotmodel.h"
@@ -75,9 +76,9 @@ private:
     Result<Targets> targets(const FeedingPoses &poses, const CycleParameters &parameters);
     Result<JointVector> resolve(const TaughtPose &pose, const char *name, const JointVector &seedDeg);
     Result<JointVector> level(const JointVector &taughtDeg, const char *name);
-    Status line(JointPlan &plan, const char *phase, const JointVector &startDeg, const Eigen::Vector3d &goalMm,
+    Status line(JointPlan &plan, CyclePhase phase, const JointVector &startDeg, const Eigen::Vector3d &goalMm,
                 const ProfileSpec &profile, const PathLimits &limits, JointVector &endDeg);
-    Status joints(JointPlan &plan, const char *phase, const JointVector &fromDeg, const JointVector &toDeg,
+    Status joints(JointPlan &plan, CyclePhase phase, const JointVector &fromDeg, const JointVector &toDeg,
                   const CycleParameters &parameters);
 
     RobotModel m_model;

@@ -1,22 +1,29 @@
 #include "session/caregiverphase.h"
 
-#include <QCoreApplication>
+#include "cycle/cyclephase.h"
 
-#include <map>
+#include <QCoreApplication>
 
 namespace spoonbot::session {
 
 CaregiverPhase caregiverPhaseOf(const std::string &plannerPhase)
 {
-    static const std::map<std::string, CaregiverPhase> phases = {
-        {"to_home", CaregiverPhase::ToBowl},   {"to_bowl", CaregiverPhase::ToBowl},
-        {"dip", CaregiverPhase::Scooping},     {"scoop", CaregiverPhase::Scooping},
-        {"lift", CaregiverPhase::Scooping},    {"transit", CaregiverPhase::ToMouth},
-        {"approach", CaregiverPhase::ToMouth}, {"dwell", CaregiverPhase::Waiting},
-        {"retreat", CaregiverPhase::Returning}, {"return", CaregiverPhase::Returning},
-    };
-    const auto it = phases.find(plannerPhase);
-    return it == phases.end() ? CaregiverPhase::None : it->second;
+    const std::optional<CyclePhase> phase = cyclePhaseFromName(plannerPhase);
+    if (!phase)
+        return CaregiverPhase::None;
+    switch (*phase) {
+    case CyclePhase::ToHome:
+    case CyclePhase::ToBowl: return CaregiverPhase::ToBowl;
+    case CyclePhase::Dip:
+    case CyclePhase::Scoop:
+    case CyclePhase::Lift: return CaregiverPhase::Scooping;
+    case CyclePhase::Transit:
+    case CyclePhase::Approach: return CaregiverPhase::ToMouth;
+    case CyclePhase::Dwell: return CaregiverPhase::Waiting;
+    case CyclePhase::Retreat:
+    case CyclePhase::Return: return CaregiverPhase::Returning;
+    }
+    return CaregiverPhase::None;
 }
 
 int stepNumber(CaregiverPhase phase) { return static_cast<int>(phase); }

@@ -130,7 +130,7 @@ Status FeedingSession::feed(int bowl)
         Result<Trajectory> toHome = gentleMove(startDeg, homeDeg);
         if (!toHome)
             return toHome.error();
-        whole.append("to_home", std::move(toHome).value());
+        whole.append(phaseName(CyclePhase::ToHome), std::move(toHome).value());
     }
     whole.append(cycle->plan);
     m_cycleBowl = bowl;

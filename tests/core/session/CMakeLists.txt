@@ -1,4 +1,5 @@
 spoonbot_add_qtest(NAME tst_profilestore SOURCES tst_profilestore.cpp LIBS spoonbot_session)
+spoonbot_add_qtest(NAME tst_caregiverphase SOURCES tst_caregiverphase.cpp LIBS spoonbot_session)
 spoonbot_add_qtest(NAME tst_feedingsession SOURCES tst_feedingsession.cpp sessionposes.h
                    ../link/simbench.h LIBS spoonbot_session)
 spoonbot_add_qtest(NAME tst_telemetryrecorder SOURCES tst_telemetryrecorder.cpp ../link/simbench.h
