@@ -5,7 +5,7 @@ spoonbot_add_qtest(NAME tst_mainwindow SOURCES tst_mainwindow.cpp guibench.h fee
 spoonbot_add_qtest(NAME tst_teach SOURCES tst_teach.cpp guibench.h ../core/session/sessionposes.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_settings SOURCES tst_settings.cpp LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_screenwords SOURCES tst_screenwords.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
-spoonbot_add_qtest(NAME tst_screensizes SOURCES tst_screensizes.cpp guibench.h LIBS spoonbot::ui LABELS ui)
+spoonbot_add_qtest(NAME tst_screensizes SOURCES tst_screensizes.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 
 # caregiver trust: STOP anywhere, the primary action, recovery after a stop
 spoonbot_add_qtest(NAME tst_stopanywhere SOURCES tst_stopanywhere.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)

@@ -6,6 +6,7 @@
 
 #include "caregiver/caregiverscreen.h"
 #include "common/testmain.h"
+#include "feedhelpers.h"
 #include "guibench.h"
 #include "stopbar.h"
 
@@ -29,7 +30,6 @@ using namespace spoonbot;
 
 namespace {
 
-const QString kExamplePoses = QStringLiteral(SPOONBOT_SOURCE_DIR "/resources/poses/example-poses.json");
 //! The least height of what a caregiver touches [px] (WCAG 2.5.5 asks 44 CSS px).
 constexpr int kTouchHeightPx = 44;
 constexpr int kCycleBudgetMs = 60000;
@@ -146,7 +146,7 @@ private slots:
     {
         QFETCH(QSize, screen);
         QTemporaryDir dir;
-        QVERIFY(QFile::copy(kExamplePoses, dir.path() + QStringLiteral("/Example.json")));
+        QVERIFY(test::installExample(dir.path()));
         test::GuiBench bench(dir.path());
         QVERIFY(bench.showWindow());
         MainWindow *window = bench.window.get();
