@@ -10,7 +10,7 @@ add_library(spoonbot_link STATIC
     inflightwindow.h inflightwindow.cpp
     linkconstants.h
     linktypes.h linktypes.cpp
-    planvalidation.h planvalidation.cpp
+    motiongate.h motiongate.cpp
     portdiscovery.h portdiscovery.cpp
     robotlink.h robotlink.cpp robotlinkframes.cpp robotlinkstream.cpp
     serialtransport.h serialtransport.cpp

@@ -2,11 +2,10 @@
 
 #include "link/fixedpoint.h"
 #include "link/linkconstants.h"
-#include "link/planvalidation.h"
+#include "link/motiongate.h"
 #include "link/robotlink.h"
 
 #include <cmath>
-#include <sstream>
 
 namespace spoonbot::link {
 
@@ -21,37 +20,19 @@ Status RobotLink::execute(const ExecutablePlan &plan)
                             "the robot link is " + stateName(m_state).toStdString()
                                 + "; a plan needs it ready (connected, idle, no stop or fault latched)",
                             -1});
-    if (!plan.at || !std::isfinite(plan.durationS) || plan.durationS <= 0.0) {
-        std::ostringstream text;
-        text << "plan duration is " << plan.durationS << " s; must be finite and > 0";
-        return reject(Error{ErrorCode::InvalidArgument, text.str(), -1});
-    }
-    const double periodS = m_info.servoPeriodMs / 1000.0;
-    std::vector<JointVector> positions = samplePositions(plan, periodS);
-    if (positions.size() > kMaxPlanSetpoints) {
-        std::ostringstream text;
-        text << "plan of " << plan.durationS << " s has " << positions.size() << " setpoints; one stream holds at most "
-             << kMaxPlanSetpoints << " (" << kMaxPlanSetpoints * periodS << " s)";
-        return reject(Error{ErrorCode::InvalidArgument, text.str(), -1});
-    }
-    const Status limits = checkPlanLimits(positions, periodS, m_model.limits);
-    if (!limits)
-        return reject(limits.error());
-    if (m_telemetry.servosPowered) {
-        for (int j = 0; j < kJointCount; ++j) {
-            const double offsetDeg = positions.front()[j] - m_telemetry.commandedDeg[j];
-            if (std::abs(offsetDeg) > kStartToleranceDeg) {
-                std::ostringstream text;
-                text << "plan starts joint " << j + 1 << " at " << positions.front()[j] << " deg but the arm holds "
-                     << m_telemetry.commandedDeg[j] << " deg; it must start within " << kStartToleranceDeg
-                     << " deg of where the arm is";
-                return reject(Error{ErrorCode::Infeasible, text.str(), j});
-            }
-        }
-    }
+    MotionGate gate;
+    gate.periodS = m_info.servoPeriodMs / 1000.0;
+    gate.limits = m_model.limits;
+    if (m_telemetry.servosPowered)
+        gate.holdingDeg = m_telemetry.commandedDeg;
+    gate.startToleranceDeg = kStartToleranceDeg;
+    gate.maxSetpoints = kMaxPlanSetpoints;
+    Result<std::vector<JointVector>> positions = passGate(plan, gate);
+    if (!positions)
+        return reject(positions.error());
 
     m_plan = plan;
-    m_planDeg = std::move(positions);
+    m_planDeg = std::move(positions).value();
     m_stream = SetpointStream(m_planDeg, m_nextPlanSeq);
     m_nextPlanSeq = m_stream.endSeq();
     m_planActive = true;

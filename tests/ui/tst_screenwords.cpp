@@ -219,8 +219,16 @@ private slots:
         QVERIFY(!moveToStart->isVisible());
         QVERIFY2(engineering->statusText().startsWith(QStringLiteral("The arm is at the start")),
                  qPrintable(engineering->statusText()));
+        // The paper's parabola ends at 33.8 deg/s: the arm cannot stop from that within its limits.
+        auto *curve = findNamed<QComboBox>(engineering, QStringLiteral("Curve to run on the robot"));
+        QCOMPARE(curve->currentText(), QStringLiteral("parabolic"));
         QTest::mouseClick(run, Qt::LeftButton);
-        QVERIFY(bench.context.recorder().recording());
+        QVERIFY(!bench.context.recorder().recording());
+        QVERIFY2(engineering->statusText().contains(QStringLiteral("a plan must end at rest")),
+                 qPrintable(engineering->statusText()));
+        curve->setCurrentText(QStringLiteral("septic"));
+        QTest::mouseClick(run, Qt::LeftButton);
+        QVERIFY2(bench.context.recorder().recording(), qPrintable(engineering->statusText()));
         const QString before = engineering->measuredView().summaryText();
         QVERIFY(bench.runUntil([&] { return engineering->measuredView().summaryText() != before; }, 10000));
         for (QLabel *label : engineering->measuredView().findChildren<QLabel *>()) {
