@@ -116,7 +116,10 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     });
     connect(&context.recorder(), &session::TelemetryRecorder::recorded, m_engineering, &EngineeringScreen::setMeasured);
     connect(&context.config(), &RobotConfigStore::modelChanged, this,
-            [this] { m_armView->setModel(m_context.config().model()); });
+            [this] {
+                m_armView->setModel(m_context.config().model());
+                m_engineering->setModel(m_context.config().model());
+            });
     showConnection();
     showState();
     showProfile();

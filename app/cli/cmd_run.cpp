@@ -172,7 +172,7 @@ int runRun(const QStringList &arguments)
 
     QTextStream err(stderr);
     QTextStream out(stdout);
-    link::RobotLink robot(link::defaultTransportFactory(*model));
+    link::RobotLink robot(link::defaultTransportFactory(fixedModel(*model)));
     int exitCode = kExitFailure;
     std::unique_ptr<QSocketNotifier> continueKey; // Enter = Done, while the cycle waits at the mouth
     bool interrupted = false;

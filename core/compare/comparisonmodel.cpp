@@ -12,6 +12,13 @@ ComparisonModel::ComparisonModel(const RobotModel &model, QObject *parent)
     connect(&m_debounce, &QTimer::timeout, this, &ComparisonModel::replanNow);
 }
 
+void ComparisonModel::setRobot(const RobotModel &model)
+{
+    m_robot = model;
+    m_planner = ComparisonPlanner(model);
+    m_debounce.start();
+}
+
 void ComparisonModel::setInput(const ComparisonInput &input)
 {
     m_input = input;

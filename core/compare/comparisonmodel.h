@@ -21,6 +21,8 @@ public:
     //! Wall time of the last replan, planning and measuring all curves [ms].
     double lastReplanMs() const { return m_lastReplanMs; }
 
+    //! A new robot (limits, kinematics): replans kReplanDebounceMs later.
+    void setRobot(const RobotModel &model);
     //! Stores the input and replans kReplanDebounceMs after the last call.
     void setInput(const ComparisonInput &input);
     //! Replans at once (the debounce is cancelled) and emits replanned().

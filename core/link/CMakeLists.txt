@@ -12,7 +12,7 @@ add_library(spoonbot_link STATIC
     linktypes.h linktypes.cpp
     motiongate.h motiongate.cpp
     portdiscovery.h portdiscovery.cpp
-    robotlink.h robotlink.cpp robotlinkframes.cpp robotlinkstream.cpp
+    robotlink.h robotlink.cpp robotlinkconfig.cpp robotlinkframes.cpp robotlinkstream.cpp
     serialtransport.h serialtransport.cpp
     servomodel.h servomodel.cpp
     setpointstream.h setpointstream.cpp

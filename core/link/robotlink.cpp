@@ -1,9 +1,7 @@
 #include "link/robotlink.h"
 
-#include "link/fixedpoint.h"
 #include "link/linkconstants.h"
 #include "link/portdiscovery.h"
-#include "link/wireconfig.h"
 
 namespace spoonbot::link {
 
@@ -19,8 +17,6 @@ LinkErrorKind errorKindOf(TransportFailure failure)
     }
     return LinkErrorKind::PortLost;
 }
-
-constexpr std::uint8_t kAllJoints = (1u << kJointCount) - 1;
 
 } // namespace
 
@@ -68,14 +64,8 @@ void RobotLink::fail(LinkErrorKind kind, const QString &message)
 void RobotLink::connectTo(const QString &portName, const RobotModel &model)
 {
     disconnectFrom();
-    for (int j = 0; j < kJointCount; ++j) {
-        const auto config = toJointConfig(model, j);
-        if (!config) {
-            fail(LinkErrorKind::ConfigRejected, QString::fromStdString(config.error().message));
-            return;
-        }
-    }
-    m_model = model;
+    if (!acceptModel(model))
+        return;
     m_portName = portName;
     m_info = LinkInfo{};
     m_info.portName = portName;
@@ -100,6 +90,7 @@ void RobotLink::connectTo(const QString &portName, const RobotModel &model)
     m_helloSeen = false;
     m_helloRequests = 0;
     m_configAckedMask = 0;
+    m_configPending = m_reconfiguring = false;
     m_peakInFlightBytes = 0;
     m_openedMs = m_lastSentMs = m_lastHeardMs = nowMs();
     m_transport->write(QByteArray(1, static_cast<char>(proto::kDelimiter))); // resynchronise
@@ -218,37 +209,6 @@ void RobotLink::sendHandshake()
         sendConfig(j, 1);
 }
 
-void RobotLink::sendConfig(int joint, int attempt)
-{
-    proto::Config config;
-    config.joint = static_cast<std::uint8_t>(joint);
-    config.config = *toJointConfig(m_model, joint); // checked in connectTo
-    std::uint8_t body[proto::kMaxBodyBytes];
-    const std::uint8_t length = config.pack(body);
-    InFlightFrame record;
-    record.joint = config.joint;
-    record.attempt = attempt;
-    sendFrame(proto::MsgType::Config, body, length, record);
-}
-
-void RobotLink::onConfigAck(const proto::Frame &frame)
-{
-    proto::ConfigAck ack;
-    if (!ack.unpack(frame.body, frame.bodyLength))
-        return;
-    std::vector<InFlightFrame> lost;
-    m_window.answer(frame.seq, lost);
-    for (const InFlightFrame &f : lost)
-        onLost(f);
-    if (ack.joint >= kJointCount || m_state != LinkState::Connecting)
-        return;
-    m_configAckedMask = static_cast<std::uint8_t>(m_configAckedMask | (1u << ack.joint));
-    if (m_configAckedMask == kAllJoints) {
-        setState(LinkState::Ready);
-        emit connected(m_info);
-    }
-}
-
 void RobotLink::serviceConnecting(qint64 now)
 {
     if (m_helloSeen)
@@ -290,6 +250,7 @@ void RobotLink::service()
         closeTransport(QStringLiteral("the firmware stopped answering"));
         return;
     }
+    reconfigureIfPending();
     pump();
     if (m_transport && m_helloSeen && now - m_lastSentMs >= kHeartbeatIdleMs)
         sendCommand(proto::MsgType::Heartbeat);

@@ -39,6 +39,12 @@ public:
     //! Opens `portName` ("sim" or a device path), waits for HELLO, configures every joint
     //! from `model`. connected() or errorOccurred() + disconnected() follow.
     void connectTo(const QString &portName, const RobotModel &model);
+    //! A new robot model (limits, calibration): plans are checked against it at once, and the
+    //! firmware gets its CONFIG again as soon as it is idle (after a running plan, or once a
+    //! latched stop is cleared); reconfigured() follows. An invalid one changes nothing
+    //! (errorOccurred says why).
+    void setModel(const RobotModel &model);
+    const RobotModel &model() const { return m_model; }
     //! Stops any motion (best effort) and closes the port.
     void disconnectFrom();
 
@@ -74,6 +80,8 @@ signals:
     void started();
     void finished(const spoonbot::link::PlanSummary &summary);
     void stopped();
+    //! The firmware acknowledged the CONFIG of a changed model.
+    void reconfigured();
 
 private:
     // robotlink.cpp: connection, handshake, frame dispatch.
@@ -89,8 +97,13 @@ private:
     void onStatus(const proto::Frame &frame);
     void followFirmwareState(proto::State firmware, proto::Code fault);
     void sendHandshake();
-    void sendConfig(int joint, int attempt);
     void serviceConnecting(qint64 now);
+
+    // robotlinkconfig.cpp: the model on the wire.
+    //! Takes `model` if every joint fits the wire; else errorOccurred and false.
+    bool acceptModel(const RobotModel &model);
+    void reconfigureIfPending();
+    void sendConfig(int joint, int attempt);
 
     // robotlinkframes.cpp: sending, replies and losses.
     //! The wire bytes (COBS + CRC) of the next frame, numbered m_txSeq; the one place frames are encoded.
@@ -131,6 +144,8 @@ private:
     //! older one is superseded and never resent, so a late STOP cannot follow its CLEAR.
     proto::MsgType m_lastStateCommand = proto::MsgType::Heartbeat;
     std::uint8_t m_configAckedMask = 0;
+    bool m_configPending = false;   //!< the model changed since the firmware's last CONFIG
+    bool m_reconfiguring = false;   //!< the CONFIGs in flight are a model change, not a connection
     int m_peakInFlightBytes = 0;    //!< [bytes]
 
     // The plan being executed.

@@ -14,10 +14,15 @@ constexpr double kTickS = proto::kServoPeriodMs / 1000.0; //!< [s]
 } // namespace
 
 SimulatedRobot::SimulatedRobot(const RobotModel &model, QObject *parent)
-    : QObject(parent), m_model(model), m_imu(model)
+    : SimulatedRobot(fixedModel(model), parent)
+{
+}
+
+SimulatedRobot::SimulatedRobot(ModelSource source, QObject *parent)
+    : QObject(parent), m_source(std::move(source)), m_model(m_source()), m_imu(*m_model)
 {
     for (int j = 0; j < kJointCount; ++j)
-        m_servos[static_cast<std::size_t>(j)] = ServoModel(model.homeDeg[j]);
+        m_servos[static_cast<std::size_t>(j)] = ServoModel(m_model->homeDeg[j]);
     m_realTimeTimer.setTimerType(Qt::PreciseTimer);
     m_realTimeTimer.setInterval(kRealTimeIntervalMs);
     connect(&m_realTimeTimer, &QTimer::timeout, this, &SimulatedRobot::realTimeTick);
@@ -46,8 +51,18 @@ void SimulatedRobot::advanceMs(int ms)
         stepOneMs();
 }
 
+void SimulatedRobot::followModel()
+{
+    ModelSnapshot current = m_source();
+    if (current == m_model)
+        return;
+    m_model = std::move(current);
+    m_imu = ImuSynth(*m_model);
+}
+
 void SimulatedRobot::stepOneMs()
 {
+    followModel();
     ++m_nowMs;
     m_platform.setNowMs(m_nowMs);
 
@@ -130,7 +145,7 @@ JointVector SimulatedRobot::actualDeg() const
 
 double SimulatedRobot::pulseToDeg(int joint, std::uint16_t halfUs) const
 {
-    const ServoCalibration &servo = m_model.calibration[static_cast<std::size_t>(joint)];
+    const ServoCalibration &servo = m_model->calibration[static_cast<std::size_t>(joint)];
     return (halfUs / 2.0 - servo.zeroPulseUs) / (servo.usPerDeg * servo.direction);
 }
 

@@ -10,7 +10,7 @@
 #include "link/servomodel.h"
 #include "link/simplatform.h"
 #include "logic/controller.h"
-#include "robot/robotmodel.h"
+#include "robot/modelsnapshot.h"
 
 #include <QByteArray>
 #include <QElapsedTimer>
@@ -36,6 +36,9 @@ class SimulatedRobot : public QObject
 public:
     //! Servos start at the model's home pose, unpowered; the board is powered on.
     explicit SimulatedRobot(const RobotModel &model, QObject *parent = nullptr);
+    //! Built like the model in force; every millisecond it takes up a new one from `source`
+    //! (the arm is what the robot file says it is), the servos staying where they are.
+    explicit SimulatedRobot(ModelSource source, QObject *parent = nullptr);
     ~SimulatedRobot() override;
 
     //! Resets the board (what DTR does when a host opens the port): a fresh controller,
@@ -57,6 +60,12 @@ public:
     //! Where the servo horns are [deg].
     JointVector actualDeg() const;
     Eigen::Vector3d accelMg() const { return m_imu.accelMg(); } //!< [mg] sensor frame
+    const RobotModel &model() const { return *m_model; }
+    //! What the firmware was configured with for `joint` (0-based) by CONFIG.
+    const proto::JointConfig &firmwareJointConfig(int joint) const
+    {
+        return m_controller->jointConfig(static_cast<std::uint8_t>(joint));
+    }
     //! Largest backlog of host bytes not yet read by the controller [bytes]; the host's
     //! flow control keeps it under the receive capacity.
     std::size_t peakRxBacklogBytes() const { return m_peakRxBacklog; }
@@ -68,10 +77,12 @@ signals:
 
 private:
     void stepOneMs();
+    void followModel();
     void realTimeTick();
     double pulseToDeg(int joint, std::uint16_t halfUs) const;
 
-    RobotModel m_model;
+    ModelSource m_source;
+    ModelSnapshot m_model;
     SimPlatform m_platform;
     std::unique_ptr<fw::Controller> m_controller;
     std::array<ServoModel, kJointCount> m_servos{};

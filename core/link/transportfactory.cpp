@@ -7,7 +7,7 @@
 
 namespace spoonbot::link {
 
-TransportFactory defaultTransportFactory(const RobotModel &model)
+TransportFactory defaultTransportFactory(ModelSource model)
 {
     auto robot = std::make_shared<std::shared_ptr<SimulatedRobot>>();
     return [model, robot](const QString &portName) -> std::unique_ptr<Transport> {

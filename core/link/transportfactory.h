@@ -3,11 +3,11 @@
 // factory, so a reconnect finds the arm where it was), anything else a serial port.
 
 #include "link/transport.h"
-#include "robot/robotmodel.h"
+#include "robot/modelsnapshot.h"
 
 namespace spoonbot::link {
 
-//! Serial ports by name or path; "sim" → a real-time SimulatedRobot built like `model`.
-TransportFactory defaultTransportFactory(const RobotModel &model);
+//! Serial ports by name or path; "sim" → a real-time SimulatedRobot that follows `model`.
+TransportFactory defaultTransportFactory(ModelSource model);
 
 } // namespace spoonbot::link

@@ -8,7 +8,9 @@
 namespace spoonbot {
 
 RobotConfigStore::RobotConfigStore(QObject *parent)
-    : QObject(parent), m_model(defaultRobotModel()), m_sourcePath(QString::fromLatin1(kDefaultRobotResource))
+    : QObject(parent)
+    , m_snapshot(std::make_shared<const RobotModel>(defaultRobotModel()))
+    , m_sourcePath(QString::fromLatin1(kDefaultRobotResource))
 {
 }
 
@@ -31,7 +33,7 @@ Status RobotConfigStore::setModel(const RobotModel &model)
 
 Status RobotConfigStore::save(const QString &path)
 {
-    if (auto s = saveRobotModel(m_model, path); !s)
+    if (auto s = saveRobotModel(*m_snapshot, path); !s)
         return s;
     m_sourcePath = path;
     return Done{};
@@ -39,7 +41,7 @@ Status RobotConfigStore::save(const QString &path)
 
 void RobotConfigStore::replace(RobotModel model, QString sourcePath)
 {
-    m_model = std::move(model);
+    m_snapshot = std::make_shared<const RobotModel>(std::move(model));
     m_sourcePath = std::move(sourcePath);
     emit modelChanged();
 }

@@ -1,9 +1,10 @@
 #pragma once
-// The robot model the application currently uses. A failed load or an invalid model never
-// replaces it: the last good model stays in force.
+// The one owner of the robot model the application uses. It hands out immutable snapshots
+// and says when a new one is in force. A failed load or an invalid model never replaces it:
+// the last good model stays in force.
 
 #include "common/error.h"
-#include "robot/robotmodel.h"
+#include "robot/modelsnapshot.h"
 
 #include <QObject>
 #include <QString>
@@ -18,7 +19,14 @@ public:
     //! Starts with the built-in default arm.
     explicit RobotConfigStore(QObject *parent = nullptr);
 
-    const RobotModel &model() const { return m_model; }
+    const RobotModel &model() const { return *m_snapshot; }
+    //! The model in force now; a holder keeps it unchanged however the store changes.
+    ModelSnapshot snapshot() const { return m_snapshot; }
+    //! A source reading snapshot() of this store (which must outlive it).
+    ModelSource source() const
+    {
+        return [this] { return m_snapshot; };
+    }
     //! File (or ":/" resource) the current model came from; empty if set in code.
     const QString &sourcePath() const { return m_sourcePath; }
 
@@ -35,7 +43,7 @@ signals:
 private:
     void replace(RobotModel model, QString sourcePath);
 
-    RobotModel m_model;
+    ModelSnapshot m_snapshot;
     QString m_sourcePath;
 };
 

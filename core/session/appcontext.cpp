@@ -6,12 +6,15 @@ namespace spoonbot::session {
 
 AppContext::AppContext(link::TransportFactory factory, QString profileDirectory, QObject *parent)
     : QObject(parent)
-    , m_link(factory ? std::move(factory) : link::defaultTransportFactory(m_config.model()))
+    , m_link(factory ? std::move(factory) : link::defaultTransportFactory(m_config.source()))
     , m_profiles(std::move(profileDirectory))
     , m_session(m_link, m_config.model())
     , m_recorder(m_link)
 {
-    connect(&m_config, &RobotConfigStore::modelChanged, this, [this] { m_session.setModel(m_config.model()); });
+    connect(&m_config, &RobotConfigStore::modelChanged, this, [this] {
+        m_session.setModel(m_config.model());
+        m_link.setModel(m_config.model());
+    });
 }
 
 void AppContext::connectTo(const QString &portName)

@@ -45,6 +45,7 @@ public:
     FeedingSession(link::RobotLink &link, const RobotModel &model, QObject *parent = nullptr);
 
     void setModel(const RobotModel &model);
+    const RobotModel &model() const { return m_model; }
     //! The current user; empty = none chosen.
     void setProfile(const std::optional<UserProfile> &profile);
     const std::optional<UserProfile> &profile() const { return m_profile; }

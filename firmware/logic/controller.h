@@ -37,6 +37,7 @@ public:
     proto::Code fault() const { return m_fault; }
     uint8_t configuredMask() const { return m_configuredMask; } //!< bit j = joint j
     bool servosPowered() const { return m_powered; }
+    const proto::JointConfig &jointConfig(uint8_t joint) const { return m_settings.joints[joint]; }
     //! Commanded angle of `joint` after the limits [0.01 deg].
     int16_t commandedCdeg(uint8_t joint) const { return m_commandedCdeg[joint]; }
     //! The STATUS the controller would send now.

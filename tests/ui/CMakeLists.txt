@@ -4,6 +4,7 @@
 spoonbot_add_qtest(NAME tst_mainwindow SOURCES tst_mainwindow.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_teach SOURCES tst_teach.cpp guibench.h ../core/session/sessionposes.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_settings SOURCES tst_settings.cpp LIBS spoonbot::ui LABELS ui)
+spoonbot_add_qtest(NAME tst_modelchange SOURCES tst_modelchange.cpp guibench.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_screenwords SOURCES tst_screenwords.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_screensizes SOURCES tst_screensizes.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 

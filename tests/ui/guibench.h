@@ -24,6 +24,7 @@ public:
     explicit GuiBench(const QString &profileDirectory)
         : context([this](const QString &) { return std::make_unique<link::VirtualTransport>(robot); },
                   profileDirectory)
+        , robot(std::make_shared<link::SimulatedRobot>(context.config().source()))
     {
         context.link().setClock([this] { return static_cast<qint64>(robot->nowMs()); });
     }
@@ -43,8 +44,9 @@ public:
         return runUntil([this] { return context.link().state() == link::LinkState::Ready; }, 6000);
     }
 
-    std::shared_ptr<link::SimulatedRobot> robot = std::make_shared<link::SimulatedRobot>(defaultRobotModel());
     session::AppContext context;
+    //! Follows the context's robot model, as the application's simulated robot does.
+    std::shared_ptr<link::SimulatedRobot> robot;
     std::unique_ptr<MainWindow> window;
 
 private:

@@ -45,6 +45,13 @@ CompareInputsPanel::CompareInputsPanel(const RobotModel &model, QWidget *parent)
     connect(m_boundary, &BoundaryEditor::changed, this, &CompareInputsPanel::changed);
 }
 
+void CompareInputsPanel::setModel(const RobotModel &model)
+{
+    m_start->setLimits(model);
+    m_goal->setLimits(model);
+    emit changed();
+}
+
 QWidget *CompareInputsPanel::buildTiming()
 {
     auto *box = new QGroupBox(tr("Duration"), this);

@@ -30,6 +30,8 @@ public:
     ComparisonInput input() const;
     //! Shows `input` in the controls without emitting changed() (via poses are cleared).
     void setInput(const ComparisonInput &input);
+    //! Joint ranges of a new robot model.
+    void setModel(const RobotModel &model);
     std::array<bool, kJointCount> shownJoints() const;
     void setShownJoints(const std::array<bool, kJointCount> &shown);
     void setSavedPoses(const QMap<QString, JointVector> &posesDeg);

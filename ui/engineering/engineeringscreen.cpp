@@ -146,6 +146,12 @@ void EngineeringScreen::setSavedPoses(const QMap<QString, JointVector> &posesDeg
     m_inputs->setSavedPoses(posesDeg);
 }
 
+void EngineeringScreen::setModel(const RobotModel &model)
+{
+    m_comparison->setRobot(model);
+    m_inputs->setModel(model); // its changed() replans with the clamped input
+}
+
 void EngineeringScreen::setMeasured(const QVector<MeasuredSample> &samples)
 {
     if (!m_executedPlan) {

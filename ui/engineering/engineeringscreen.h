@@ -57,6 +57,8 @@ public:
 public slots:
     //! Poses of the active user profile (name → joint angles [deg]) offered as start, goal and via.
     void setSavedPoses(const QMap<QString, JointVector> &posesDeg);
+    //! A new robot model: joint ranges and limits, and the curves planned again with it.
+    void setModel(const RobotModel &model);
     //! Telemetry recorded while the last requested plan ran; shown against that plan.
     void setMeasured(const QVector<spoonbot::MeasuredSample> &samples);
     //! What became of the last executeRequested(): ok, or why the robot refused it (the link's

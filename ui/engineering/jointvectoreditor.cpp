@@ -18,16 +18,12 @@ JointVectorEditor::JointVectorEditor(const QString &title, const RobotModel &mod
     grid->addWidget(new QLabel(tr("Pose"), this), 0, 0);
     grid->addWidget(m_pose, 0, 1, 1, 4);
     for (int j = 0; j < kJointCount; ++j) {
-        const JointLimits &limits = model.limits[static_cast<std::size_t>(j)];
         auto *spin = new QDoubleSpinBox(this);
-        spin->setRange(limits.minDeg, limits.maxDeg);
         spin->setDecimals(1);
         spin->setSingleStep(1.0);
         spin->setSuffix(QStringLiteral("°"));
         spin->setKeyboardTracking(false);
-        spin->setValue(model.homeDeg[j]);
         spin->setAccessibleName(tr("%1 joint %2 [deg]").arg(title).arg(j + 1));
-        spin->setToolTip(tr("Joint %1, %2° to %3°").arg(j + 1).arg(limits.minDeg).arg(limits.maxDeg));
         auto *label = new QLabel(tr("J%1").arg(j + 1), this);
         label->setBuddy(spin);
         grid->addWidget(label, 1, j);
@@ -39,6 +35,19 @@ JointVectorEditor::JointVectorEditor(const QString &title, const RobotModel &mod
         });
     }
     connect(m_pose, &QComboBox::activated, this, &JointVectorEditor::applyPose);
+    setLimits(model);
+    setValueDeg(model.homeDeg);
+}
+
+void JointVectorEditor::setLimits(const RobotModel &model)
+{
+    for (int j = 0; j < kJointCount; ++j) {
+        const JointLimits &limits = model.limits[static_cast<std::size_t>(j)];
+        QDoubleSpinBox *spin = m_spins[static_cast<std::size_t>(j)];
+        const QSignalBlocker block(spin);
+        spin->setRange(limits.minDeg, limits.maxDeg);
+        spin->setToolTip(tr("Joint %1, %2° to %3°").arg(j + 1).arg(limits.minDeg).arg(limits.maxDeg));
+    }
 }
 
 JointVector JointVectorEditor::valueDeg() const

@@ -23,6 +23,8 @@ public:
     JointVector valueDeg() const;
     //! Sets the angles without emitting changed() [deg].
     void setValueDeg(const JointVector &valueDeg);
+    //! The joints' ranges from a new robot model (the values are kept, clamped to them).
+    void setLimits(const RobotModel &model);
     //! Offers these poses in the pose box; "typed" stays the first entry.
     void setSavedPoses(const QMap<QString, JointVector> &posesDeg);
 
