@@ -90,10 +90,7 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
             m_stopBar->setProfileText(tr("%1 (not saved: %2)").arg(p.name, plainSaveReason(saved.error())));
     });
     connect(m_engineering, &EngineeringScreen::executeRequested, this, [this](const ExecutablePlan &plan) {
-        session::FeedingSession &session = m_context.session();
-        const Status result = session.state() == SessionState::Ready
-                                  ? m_context.link().execute(plan)
-                                  : Status(Error{ErrorCode::Infeasible, session.feedBlockedReason(0).toStdString()});
+        const Status result = m_context.session().runPlan(plan);
         if (result)
             m_context.recorder().recordNextPlan();
         m_engineering->showRunResult(result);

@@ -7,18 +7,19 @@
 #include "options.h"
 #include "robotoption.h"
 
-#include "cycle/planlimits.h"
+#include "link/motiongate.h"
 #include "link/portdiscovery.h"
 #include "link/robotlink.h"
 #include "link/transportfactory.h"
+#include "session/feedingsession.h"
 
 #include <QCoreApplication>
 #include <QSocketNotifier>
 #include <QTextStream>
 #include <QTimer>
 
-#include <cmath>
 #include <csignal>
+#include <optional>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -28,9 +29,6 @@ namespace {
 
 //! Time the parking commands (PAUSE, CLEAR) get before the port closes [ms].
 constexpr int kParkMs = 200;
-
-//! Joint speed below which a plan's end counts as at rest [deg/s].
-constexpr double kRestToleranceDegS = 1e-6;
 
 int g_signalPipe[2] = {-1, -1};
 
@@ -71,74 +69,54 @@ private:
     std::unique_ptr<QSocketNotifier> m_notifier;
 };
 
-//! What run must not stream, though a planner may make it: a plan shorter than one servo
-//! period, one that does not start and end at rest (the arm holds still before and after),
-//! or one beyond the robot's own limits (--vmax and the like change the plan, not the arm).
-Status checkRunnable(const JointPlan &plan, const RobotModel &model)
+//! What run streams: one move, or a feeding cycle (its first plan ends at the mouth when the
+//! cycle waits for Done; the retreat follows).
+struct RunRequest
 {
-    if (plan.durationS() < kMinDurationS) {
-        return Error{ErrorCode::InvalidArgument,
-                     QStringLiteral("the plan takes %1 s; run needs at least one servo period (%2 s)")
-                         .arg(plan.durationS(), 0, 'g', 6)
-                         .arg(kMinDurationS)
-                         .toStdString()};
-    }
-    // The segments' own ends: JointPlan::at reports rest at 0 and T whatever the motion does.
-    const PlanSegment &first = plan.segments().front();
-    const PlanSegment &last = plan.segments().back();
-    for (const double tS : {0.0, plan.durationS()}) {
-        const JointVector v = tS == 0.0 ? motionAt(first.motion, 0.0).v : motionAt(last.motion, last.durationS).v;
-        for (int joint = 0; joint < kJointCount; ++joint) {
-            if (std::abs(v[joint]) <= kRestToleranceDegS)
-                continue;
-            return Error{ErrorCode::Infeasible,
-                         QStringLiteral("the plan %1 with joint %2 at %3 deg/s (t = %4 s); run needs a plan that "
-                                        "starts and ends at rest")
-                             .arg(tS == 0.0 ? QStringLiteral("starts") : QStringLiteral("ends"))
-                             .arg(joint + 1)
-                             .arg(v[joint], 0, 'g', 6)
-                             .arg(tS, 0, 'g', 6)
-                             .toStdString(),
-                         joint};
-        }
-    }
-    const std::vector<LimitViolation> violations = findLimitViolations(plan, model.limits);
-    if (!violations.empty())
-        return limitError(plan, violations.front(), "run streams only plans within the robot's limits");
+    std::optional<ExecutablePlan> move;
+    std::optional<FeedingPlan> cycle;
+};
+
+//! The link's own gate, before connecting: where the arm holds is not known yet, so the start
+//! is checked once connected (--vmax and the like change the plan, never the arm's limits).
+Status checkRunnable(const ExecutablePlan &plan, const RobotModel &model)
+{
+    MotionGate gate;
+    gate.periodS = proto::kServoPeriodMs / 1000.0;
+    gate.limits = model.limits;
+    const auto passed = passGate(plan, gate);
+    if (!passed)
+        return passed.error();
     return Done{};
 }
 
-//! The move of the options, or the feeding cycle of --cycle: its first plan ends at the mouth
-//! when the cycle waits for Done, and the second (retreat and return) follows. Each one is
-//! checked by checkRunnable.
-Result<std::vector<ExecutablePlan>> plansFromOptions(const QCommandLineParser &parser, const RobotModel &model)
+//! The move of the options, or the feeding cycle of --cycle, each part checked by checkRunnable.
+Result<RunRequest> requestFromOptions(const QCommandLineParser &parser, const RobotModel &model)
 {
+    RunRequest request;
     if (!parser.isSet(QStringLiteral("cycle"))) {
         const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")), JointCheck::Robot);
         if (!trajectory)
             return trajectory.error();
-        JointPlan move;
-        move.append("move", *trajectory);
-        if (const Status runnable = checkRunnable(move, model); !runnable)
+        request.move = toExecutablePlan(*trajectory);
+        if (const Status runnable = checkRunnable(*request.move, model); !runnable)
             return runnable.error();
-        return std::vector<ExecutablePlan>{toExecutablePlan(*trajectory)};
+        return request;
     }
     const Result<PosesFile> file = posesFromOptions(parser, QStringLiteral("cycle"));
     if (!file)
         return file.error();
-    const Result<FeedingPlan> planned = FeedingCyclePlanner(model).plan(file->poses, file->parameters);
+    Result<FeedingPlan> planned = FeedingCyclePlanner(model).plan(file->poses, file->parameters);
     if (!planned)
         return planned.error();
-    std::vector<const JointPlan *> parts{&planned->plan};
-    if (planned->afterContinue)
-        parts.push_back(&*planned->afterContinue);
-    std::vector<ExecutablePlan> plans;
-    for (const JointPlan *plan : parts) {
-        if (const Status runnable = checkRunnable(*plan, model); !runnable)
+    for (const JointPlan *plan : {&planned->plan, planned->afterContinue ? &*planned->afterContinue : nullptr}) {
+        if (!plan)
+            continue;
+        if (const Status runnable = checkRunnable(sharedExecutablePlan(*plan), model); !runnable)
             return runnable.error();
-        plans.push_back(sharedExecutablePlan(*plan));
     }
-    return plans;
+    request.cycle = std::move(planned).value();
+    return request;
 }
 
 } // namespace
@@ -163,16 +141,17 @@ int runRun(const QStringList &arguments)
     const auto model = robotFromOptions(parser);
     if (!model)
         return failInput(model.error());
-    const auto plans = plansFromOptions(parser, *model);
-    if (!plans)
-        return failInput(plans.error());
-    std::size_t next = 0; // the plan to execute next
+    const auto request = requestFromOptions(parser, *model);
+    if (!request)
+        return failInput(request.error());
     const QString port = parser.isSet(QStringLiteral("port")) ? parser.value(QStringLiteral("port"))
                                                               : link::defaultPortName();
 
     QTextStream err(stderr);
     QTextStream out(stdout);
     link::RobotLink robot(link::defaultTransportFactory(fixedModel(*model)));
+    // The GUI's runner: the same gate, the same cycle, the same wait at the mouth.
+    session::FeedingSession runner(robot, *model);
     int exitCode = kExitFailure;
     std::unique_ptr<QSocketNotifier> continueKey; // Enter = Done, while the cycle waits at the mouth
     bool interrupted = false;
@@ -187,8 +166,11 @@ int runRun(const QStringList &arguments)
     QObject::connect(&robot, &link::RobotLink::connected, [&](const link::LinkInfo &info) {
         err << "connected to " << info.displayName << " (firmware " << info.firmwareVersion << ")\n";
         err.flush();
-        if (!robot.execute((*plans)[next++]))
-            finish(kExitBadInput); // the error was printed by errorOccurred
+        const Status started = request->move ? runner.runPlan(*request->move) : runner.runCycle(*request->cycle);
+        if (!started) {
+            err << "spoonbot-cli: " << started.error().message.c_str() << '\n';
+            finish(kExitBadInput);
+        }
     });
     QObject::connect(&robot, &link::RobotLink::progress, [&](double executedS, double durationS, const QString &phase) {
         err << QStringLiteral("\r%1 %  %2 / %3 s  %4   ")
@@ -199,6 +181,8 @@ int runRun(const QStringList &arguments)
         err.flush();
     });
     QObject::connect(&robot, &link::RobotLink::errorOccurred, [&](const link::LinkError &error) {
+        if (error.kind == link::LinkErrorKind::PlanRejected)
+            return; // said where it was started
         err << "\nspoonbot-cli: " << error.message << '\n';
         err.flush();
     });
@@ -225,10 +209,12 @@ int runRun(const QStringList &arguments)
             << "resent_setpoints: " << s.resentSetpoints << '\n'
             << "crc_errors: " << s.crcErrors << '\n';
         out.flush();
-        if (next == plans->size()) {
-            finish(kExitOk);
+    });
+    QObject::connect(&runner, &session::FeedingSession::planFinished, [&] { finish(kExitOk); });
+    QObject::connect(&runner, &session::FeedingSession::cycleFinished, [&] { finish(kExitOk); });
+    QObject::connect(&runner, &session::FeedingSession::stateChanged, [&](session::SessionState state) {
+        if (state != session::SessionState::WaitingForDone || continueKey)
             return;
-        }
         err << "at the mouth: press Enter to retreat\n";
         err.flush();
         continueKey = std::make_unique<QSocketNotifier>(STDIN_FILENO, QSocketNotifier::Read);
@@ -236,13 +222,16 @@ int runRun(const QStringList &arguments)
             char line[256];
             [[maybe_unused]] const auto read = ::read(STDIN_FILENO, line, sizeof line); // a line, or EOF
             continueKey->setEnabled(false);
-            if (!robot.execute((*plans)[next++]))
+            runner.done();
+            if (runner.state() == session::SessionState::WaitingForDone) {
+                err << "spoonbot-cli: " << runner.faultReason() << '\n';
                 finish(kExitBadInput);
+            }
         });
     });
     const SigintStop sigint([&] {
         interrupted = true;
-        robot.stop();
+        runner.stop();
         QTimer::singleShot(1000, [&] { finish(kExitFailure); }); // if no reply comes
     });
 

@@ -92,7 +92,7 @@ Status checkRates(const std::vector<JointVector> &stream, std::size_t planSample
                 if (afterEnd)
                     text << "after the last setpoint, where the arm stops: ";
                 else if (fromHold)
-                    text << "in its first step from where the arm holds: ";
+                    text << "in its first step from rest: ";
                 else
                     text << "at t = " << static_cast<double>(i - kRestSamples) * gate.periodS << " s: ";
                 text << rate.name << ' ' << std::abs(value) << ' ' << rate.unit << " exceeds the limit " << limit

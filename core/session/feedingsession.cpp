@@ -1,19 +1,13 @@
 #include "session/feedingsession.h"
 
-#include "trajectory/planner.h"
-
 #include <algorithm>
 
 namespace spoonbot::session {
-
-namespace {
 
 bool atPose(const JointVector &aDeg, const JointVector &bDeg)
 {
     return (aDeg - bDeg).cwiseAbs().maxCoeff() <= kAtPoseToleranceDeg;
 }
-
-} // namespace
 
 FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, QObject *parent)
     : QObject(parent)
@@ -97,21 +91,6 @@ JointVector FeedingSession::holdingDeg() const
     return t.servosPowered ? t.commandedDeg : m_model.homeDeg;
 }
 
-Result<Trajectory> FeedingSession::gentleMove(const JointVector &fromDeg, const JointVector &toDeg) const
-{
-    TrajectoryInput in;
-    in.startDeg = fromDeg;
-    in.goalDeg = toDeg;
-    in.profile = ProfileSpec{ProfileKind::Polynomial, 5};
-    in.limits = m_model.limits;
-    for (JointLimits &l : in.limits) {
-        l.maxVelocityDegS *= kTeachSpeedFraction;
-        l.maxAccelDegS2 *= kTeachSpeedFraction;
-        l.maxJerkDegS3 *= kTeachSpeedFraction;
-    }
-    return planTrajectory(in);
-}
-
 Status FeedingSession::feed(int bowl)
 {
     if (const QString reason = feedBlockedReason(bowl); !reason.isEmpty())
@@ -122,19 +101,25 @@ Status FeedingSession::feed(int bowl)
     Result<FeedingPlan> cycle = m_planner->plan(request->poses, request->parameters);
     if (!cycle)
         return cycle.error();
+    m_cycleBowl = bowl;
+    return runCycle(*cycle);
+}
 
+Status FeedingSession::runCycle(const FeedingPlan &cycle)
+{
+    if (m_state != SessionState::Ready)
+        return Error{ErrorCode::Infeasible, feedBlockedReason(m_cycleBowl).toStdString()};
     JointPlan whole;
     const JointVector startDeg = holdingDeg();
-    const JointVector homeDeg = *m_profile->homeDeg;
+    const JointVector homeDeg = cycle.plan.at(0.0).q;
     if (!atPose(startDeg, homeDeg)) {
         Result<Trajectory> toHome = gentleMove(startDeg, homeDeg);
         if (!toHome)
             return toHome.error();
         whole.append(phaseName(CyclePhase::ToHome), std::move(toHome).value());
     }
-    whole.append(cycle->plan);
-    m_cycleBowl = bowl;
-    return start(std::move(whole), cycle->afterContinue, Activity::Feeding);
+    whole.append(cycle.plan);
+    return start(std::move(whole), cycle.afterContinue, Activity::Feeding);
 }
 
 Status FeedingSession::start(JointPlan plan, const std::optional<JointPlan> &afterContinue, Activity activity)
@@ -142,7 +127,7 @@ Status FeedingSession::start(JointPlan plan, const std::optional<JointPlan> &aft
     m_afterContinue = afterContinue;
     m_cycleOffsetS = 0.0;
     m_cycleTotalS = plan.durationS() + (m_afterContinue ? m_afterContinue->durationS() : 0.0);
-    if (Status s = run(plan, activity); !s) {
+    if (Status s = run(sharedExecutablePlan(plan), activity); !s) {
         m_afterContinue.reset();
         return s;
     }
@@ -176,17 +161,6 @@ Status FeedingSession::wayBack(StopPlace place)
     return start(std::move(back).value(), std::nullopt, Activity::Returning);
 }
 
-Status FeedingSession::run(const JointPlan &plan, Activity activity)
-{
-    if (Status s = m_link.execute(sharedExecutablePlan(plan)); !s)
-        return s;
-    m_activity = activity;
-    m_planEndDeg = plan.at(plan.durationS()).q;
-    m_heldDeg.reset();
-    updateState();
-    return Done{};
-}
-
 void FeedingSession::done()
 {
     if (m_state != SessionState::WaitingForDone || !m_afterContinue)
@@ -194,7 +168,7 @@ void FeedingSession::done()
     const JointPlan retreat = *m_afterContinue;
     m_cycleOffsetS = m_cycleTotalS - retreat.durationS();
     m_waitingForDone = false;
-    if (Status s = run(retreat, Activity::Returning); !s) {
+    if (Status s = run(sharedExecutablePlan(retreat), Activity::Returning); !s) {
         m_waitingForDone = true;
         m_faultReason = QString::fromStdString(s.error().message);
         updateState();
@@ -238,32 +212,6 @@ void FeedingSession::clearStop()
     updateState();
 }
 
-Status FeedingSession::moveTo(const JointVector &targetDeg)
-{
-    for (int j = 0; j < kJointCount; ++j) {
-        const JointLimits &l = m_model.limits[static_cast<std::size_t>(j)];
-        if (!(targetDeg[j] >= l.minDeg && targetDeg[j] <= l.maxDeg)) {
-            return Error{ErrorCode::JointLimit,
-                         "joint " + std::to_string(j + 1) + " target is " + std::to_string(targetDeg[j])
-                             + " deg; its range is " + std::to_string(l.minDeg) + " to " + std::to_string(l.maxDeg)
-                             + " deg",
-                         j};
-        }
-    }
-    if (m_activity == Activity::Teaching) {
-        m_queuedTargetDeg = targetDeg;
-        return Done{};
-    }
-    if (m_state != SessionState::Ready)
-        return Error{ErrorCode::Infeasible, feedBlockedReason(0).toStdString()};
-    Result<Trajectory> move = gentleMove(holdingDeg(), targetDeg);
-    if (!move)
-        return move.error();
-    JointPlan plan;
-    plan.append("move", std::move(move).value());
-    return run(plan, Activity::Teaching);
-}
-
 void FeedingSession::onProgress(double executedS, double /*durationS*/, const QString &phase)
 {
     if (m_activity != Activity::Feeding && m_activity != Activity::Returning)
@@ -280,7 +228,6 @@ void FeedingSession::onProgress(double executedS, double /*durationS*/, const QS
 void FeedingSession::onFinished()
 {
     const Activity finished = m_activity;
-    // A plan run by someone else (the engineering screen) ends where this session cannot know.
     m_heldDeg = finished == Activity::None ? std::nullopt : m_planEndDeg;
     m_activity = Activity::None;
     if (finished == Activity::Feeding && m_afterContinue) {
@@ -289,6 +236,9 @@ void FeedingSession::onFinished()
         updateState();
     } else if (finished == Activity::Feeding || finished == Activity::Returning) {
         endCycle();
+    } else if (finished == Activity::Plan) {
+        updateState();
+        emit planFinished();
     } else if (finished == Activity::Teaching) {
         updateState();
         if (m_queuedTargetDeg) {

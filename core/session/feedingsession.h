@@ -54,6 +54,12 @@ public:
     QString feedBlockedReason(int bowl) const;
     //! Plans the cycle to `bowl` (0-based) from where the arm is and starts it.
     Status feed(int bowl);
+    //! Runs a planned cycle (the command line plans its own from a poses file): gently to its
+    //! start first if the arm is elsewhere, then as feed() does — phases, progress, Done.
+    Status runCycle(const FeedingPlan &cycle);
+    //! Runs one plan (the Engineering screen's curve, the command line's move) through the
+    //! link's gate; planFinished() follows, and the arm is known to hold its end.
+    Status runPlan(const ExecutablePlan &plan);
     //! At the mouth with dwell 0: retreat and return home.
     void done();
     void pause();
@@ -100,17 +106,20 @@ signals:
     void cycleFinished();
     //! A teach move reached its target (none queued after it).
     void moveFinished();
+    //! A plan of runPlan() reached its end.
+    void planFinished();
 
 private:
     //! Latches STOP and forgets every motion in progress or queued (no signal).
     void latchStop();
-    enum class Activity { None, Feeding, Returning, Teaching };
+    enum class Activity { None, Feeding, Returning, Teaching, Plan };
 
     Result<Trajectory> gentleMove(const JointVector &fromDeg, const JointVector &toDeg) const;
     //! Runs a cycle-like plan (feed or a way back): progress, phases, cycleStarted().
     Status start(JointPlan plan, const std::optional<JointPlan> &afterContinue, Activity activity);
     Status wayBack(StopPlace place);
-    Status run(const JointPlan &plan, Activity activity);
+    //! The one place a motion starts (feedingsessionmoves.cpp).
+    Status run(const ExecutablePlan &plan, Activity activity);
     void onProgress(double executedS, double durationS, const QString &phase);
     void onFinished();
     void onStopped();
@@ -140,6 +149,9 @@ private:
     std::optional<JointVector> m_heldDeg;       //!< [deg] where the last finished plan left the arm
     std::optional<JointVector> m_queuedTargetDeg; //!< [deg] next teach target
 };
+
+//! Within kAtPoseToleranceDeg of each other on every joint.
+bool atPose(const JointVector &aDeg, const JointVector &bDeg);
 
 //! "Ready", "Moving", "Stopped", ... (translated).
 QString displayName(SessionState state);

@@ -297,14 +297,14 @@ private slots:
         QTest::newRow("run no motion") << QStringList{"run", "--port", "sim", from, "90,90,0,0,-90", to, "90,90,0,0,-90"}
                                        << "servo period" << "0.02" << "s";
         QTest::newRow("run poly:2 ends moving") << (simMove + QStringList{"--profile", "poly:2", duration, "2"})
-                                                << "ends with joint 5" << "30" << "deg/s";
+                                                << "joint 5 after the last setpoint" << "a plan must end at rest" << "deg/s^3";
         QTest::newRow("run end velocity") << (simMove + QStringList{"--vf", "0,0,0,0,10", duration, "2"})
-                                          << "ends with joint 5" << "10" << "deg/s";
+                                          << "joint 5 after the last setpoint" << "a plan must end at rest" << "deg/s^3";
         QTest::newRow("run start velocity") << (simMove + QStringList{"--v0", "0,0,0,0,10", duration, "2"})
-                                            << "starts with joint 5" << "10" << "deg/s";
-        // The link checks positions and steps of velocity only; the plan's peaks are checked before it.
+                                            << "joint 5 in its first step from rest: jerk" << "15000" << "deg/s^3";
+        // The gate checks the stream's rates against the robot's limits, whatever the plan's own.
         QTest::newRow("run above robot acceleration") << (simMove + QStringList{"--amax", five("1e5"), "--jmax", five("1e7")})
-                                                      << "acceleration of joint 5" << "1500" << "deg/s^2";
+                                                      << "joint 5 in its first step from rest: acceleration" << "1500" << "deg/s^2";
     }
 
     void contractRefusesWithFieldValueAndUnit()

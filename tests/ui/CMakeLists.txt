@@ -5,6 +5,7 @@ spoonbot_add_qtest(NAME tst_mainwindow SOURCES tst_mainwindow.cpp guibench.h fee
 spoonbot_add_qtest(NAME tst_teach SOURCES tst_teach.cpp guibench.h ../core/session/sessionposes.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_settings SOURCES tst_settings.cpp LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_modelchange SOURCES tst_modelchange.cpp guibench.h LIBS spoonbot::ui LABELS ui)
+spoonbot_add_qtest(NAME tst_onegate SOURCES tst_onegate.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_screenwords SOURCES tst_screenwords.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_screensizes SOURCES tst_screensizes.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 
@@ -13,7 +14,8 @@ spoonbot_add_qtest(NAME tst_stopanywhere SOURCES tst_stopanywhere.cpp guibench.h
 spoonbot_add_qtest(NAME tst_primaryaction SOURCES tst_primaryaction.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 spoonbot_add_qtest(NAME tst_recovery SOURCES tst_recovery.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 # The suites that load resources/poses/example-poses.json (feedhelpers.h).
-foreach(suite IN ITEMS tst_mainwindow tst_screenwords tst_screensizes tst_stopanywhere tst_primaryaction tst_recovery)
+foreach(suite IN ITEMS tst_mainwindow tst_screenwords tst_screensizes tst_stopanywhere tst_primaryaction tst_recovery
+                      tst_onegate)
     target_compile_definitions(${suite} PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 

@@ -100,7 +100,7 @@ private slots:
                                                      "must start within 0.5 deg of where the arm is");
         QTest::newRow("first step from the holding pose") << quinticMove(home(), 2, 10.0, 2.0)
                                                           << gateAt(homeWith(2, home()[2] + 0.3)) << 2
-                                                          << literal("in its first step from where the arm holds: jerk");
+                                                          << literal("in its first step from rest: jerk");
         QTest::newRow("outside the joint range") << quinticMove(homeWith(3, 80.0), 3, 20.0, 2.0) << gateAt(homeWith(3, 80.0))
                                                  << 3 << literal("deg is outside -90..90 deg");
         QTest::newRow("not a number") << quinticMove(homeWith(0, std::nan("")), 0, 1.0, 1.0) << atHome << 0

@@ -1,0 +1,70 @@
+// FeedingSession: the motions that are not a feeding cycle — gentle teach moves and plans
+// run from the Engineering screen or the command line. Every motion starts in run(), so the
+// session always knows where the arm will be, and every one passes the link's gate.
+
+#include "session/feedingsession.h"
+
+#include "trajectory/planner.h"
+
+#include <string>
+
+namespace spoonbot::session {
+
+Result<Trajectory> FeedingSession::gentleMove(const JointVector &fromDeg, const JointVector &toDeg) const
+{
+    TrajectoryInput in;
+    in.startDeg = fromDeg;
+    in.goalDeg = toDeg;
+    in.profile = ProfileSpec{ProfileKind::Polynomial, 5};
+    in.limits = m_model.limits;
+    for (JointLimits &l : in.limits) {
+        l.maxVelocityDegS *= kTeachSpeedFraction;
+        l.maxAccelDegS2 *= kTeachSpeedFraction;
+        l.maxJerkDegS3 *= kTeachSpeedFraction;
+    }
+    return planTrajectory(in);
+}
+
+Status FeedingSession::moveTo(const JointVector &targetDeg)
+{
+    for (int j = 0; j < kJointCount; ++j) {
+        const JointLimits &l = m_model.limits[static_cast<std::size_t>(j)];
+        if (!(targetDeg[j] >= l.minDeg && targetDeg[j] <= l.maxDeg)) {
+            return Error{ErrorCode::JointLimit,
+                         "joint " + std::to_string(j + 1) + " target is " + std::to_string(targetDeg[j])
+                             + " deg; its range is " + std::to_string(l.minDeg) + " to " + std::to_string(l.maxDeg)
+                             + " deg",
+                         j};
+        }
+    }
+    if (m_activity == Activity::Teaching) {
+        m_queuedTargetDeg = targetDeg;
+        return Done{};
+    }
+    if (m_state != SessionState::Ready)
+        return Error{ErrorCode::Infeasible, feedBlockedReason(0).toStdString()};
+    Result<Trajectory> move = gentleMove(holdingDeg(), targetDeg);
+    if (!move)
+        return move.error();
+    return run(toExecutablePlan(*move), Activity::Teaching);
+}
+
+Status FeedingSession::runPlan(const ExecutablePlan &plan)
+{
+    if (m_state != SessionState::Ready)
+        return Error{ErrorCode::Infeasible, feedBlockedReason(0).toStdString()};
+    return run(plan, Activity::Plan);
+}
+
+Status FeedingSession::run(const ExecutablePlan &plan, Activity activity)
+{
+    if (Status s = m_link.execute(plan); !s)
+        return s;
+    m_activity = activity;
+    m_planEndDeg = plan.at(plan.durationS).q;
+    m_heldDeg.reset();
+    updateState();
+    return Done{};
+}
+
+} // namespace spoonbot::session
