@@ -42,10 +42,10 @@ JointState JointPlan::at(double tS) const
 {
     if (m_segments.empty())
         return JointState{};
-    if (tS <= 0.0 || tS >= m_durationS) {
-        const PlanSegment &end = tS <= 0.0 ? m_segments.front() : m_segments.back();
+    if (tS < 0.0 || tS > m_durationS) {
+        const PlanSegment &end = tS < 0.0 ? m_segments.front() : m_segments.back();
         JointState rest;
-        rest.q = motionAt(end.motion, tS <= 0.0 ? 0.0 : end.durationS).q;
+        rest.q = motionAt(end.motion, tS < 0.0 ? 0.0 : end.durationS).q;
         return rest;
     }
     const PlanSegment &segment = m_segments[static_cast<std::size_t>(segmentIndexAt(tS))];

@@ -1,3 +1,4 @@
+spoonbot_add_qtest(NAME tst_jointplan SOURCES tst_jointplan.cpp LIBS spoonbot_cycle spoonbot_robot)
 spoonbot_add_qtest(NAME tst_viaplanner SOURCES tst_viaplanner.cpp LIBS spoonbot_cycle spoonbot_robot PROPERTY)
 spoonbot_add_qtest(NAME tst_cartesianline SOURCES tst_cartesianline.cpp LIBS spoonbot_cycle spoonbot_robot)
 spoonbot_add_qtest(NAME tst_feedingcycle SOURCES tst_feedingcycle.cpp LIBS spoonbot_cycle spoonbot_robot)
