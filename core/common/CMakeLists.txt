@@ -3,6 +3,7 @@ add_library(spoonbot_common STATIC
     goldensection.h
     gravity.h
     numberformat.cpp numberformat.h
+    peak.h
     types.h
 )
 target_include_directories(spoonbot_common PUBLIC ${PROJECT_SOURCE_DIR}/core)

@@ -2,20 +2,16 @@
 // Golden-section search for the maximum of a function that is unimodal on an interval
 // (plateaus allowed): the one copy the trajectory peak search and the IK's bracket search share.
 
+#include "common/peak.h"
+
 #include <cmath>
 
 namespace spoonbot {
 
-struct Extremum
-{
-    double value = 0.0; //!< largest f found
-    double t = 0.0;     //!< where it occurs (argument unit of f)
-};
-
 //! At most `steps` shrinking steps of [a, b] by 0.618 each, stopping early once f >= stopAt;
 //! `evaluations`, if given, is increased by the calls of f made.
 template <typename F>
-Extremum goldenSectionMaximum(const F &f, double a, double b, int steps, double stopAt = INFINITY,
+Peak goldenSectionMaximum(const F &f, double a, double b, int steps, double stopAt = INFINITY,
                               int *evaluations = nullptr)
 {
     constexpr double kInvPhi = 0.6180339887498949;
@@ -41,7 +37,7 @@ Extremum goldenSectionMaximum(const F &f, double a, double b, int steps, double 
     }
     if (evaluations)
         *evaluations += calls;
-    return f1 >= f2 ? Extremum{f1, x1} : Extremum{f2, x2};
+    return f1 >= f2 ? Peak{f1, x1} : Peak{f2, x2};
 }
 
 } // namespace spoonbot

@@ -161,11 +161,11 @@ MotionPeaks scanMotionPeaks(const SegmentMotion &motion, const PeakThresholds &r
     for (int joint = 0; joint < kJointCount; ++joint) {
         for (int which = 0; which < 5; ++which) {
             std::array<double, n + 1> values;
-            Extremum best{-INFINITY, 0.0};
+            Peak best{-INFINITY, 0.0};
             for (int i = 0; i <= n; ++i) {
                 values[static_cast<std::size_t>(i)] = quantityOf(jointOf(states[static_cast<std::size_t>(i)], joint), which);
                 if (values[static_cast<std::size_t>(i)] > best.value)
-                    best = Extremum{values[static_cast<std::size_t>(i)], i == n ? durationS : i * step};
+                    best = Peak{values[static_cast<std::size_t>(i)], i == n ? durationS : i * step};
             }
             const double threshold =
                 std::max(best.value - (1.0 - peaksearch::kCandidateFraction) * std::abs(best.value),
@@ -179,12 +179,12 @@ MotionPeaks scanMotionPeaks(const SegmentMotion &motion, const PeakThresholds &r
                 const bool notFalling = i == n || values[u] >= values[u + 1];
                 if (!rising || !notFalling || values[u] < threshold)
                     continue;
-                const Extremum refined = refineMaximum(f, (i > 0 ? i - 1 : 0) * step, (i < n ? i + 1 : n) * step);
+                const Peak refined = refineMaximum(f, (i > 0 ? i - 1 : 0) * step, (i < n ? i + 1 : n) * step);
                 if (refined.value > best.value)
                     best = refined;
             }
             Peak &out = (*outputs[static_cast<std::size_t>(which)])[static_cast<std::size_t>(joint)];
-            out = Peak{which == 1 ? -best.value : best.value, best.t};
+            out = Peak{which == 1 ? -best.value : best.value, best.tS};
         }
     }
     return peaks;

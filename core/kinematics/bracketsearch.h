@@ -97,7 +97,7 @@ double minimizeCubic(F &&f, double a, double fA, double dfA, double b, double fB
 template <typename F>
 double maximizeGolden(F &&f, double lo, double hi, double stopAt, int maxIterations, int &iterations)
 {
-    return goldenSectionMaximum(f, lo, hi, maxIterations, stopAt, &iterations).t;
+    return goldenSectionMaximum(f, lo, hi, maxIterations, stopAt, &iterations).tS;
 }
 
 } // namespace spoonbot

@@ -129,16 +129,16 @@ CriticalPoints criticalPointsOf(const Trajectory &tr, int joint)
 
 //! Largest f over the ends and the critical points (x = t / T), the earliest on a tie.
 template <typename F>
-Extremum maximumAt(const F &f, const Roots &critical, double durationS)
+Peak maximumAt(const F &f, const Roots &critical, double durationS)
 {
-    Extremum best{-INFINITY, 0.0};
+    Peak best{-INFINITY, 0.0};
     for (int k = -1; k <= critical.count; ++k) {
         const double tS = k < 0 ? 0.0 : (k < critical.count ? critical.x[static_cast<std::size_t>(k)] * durationS : durationS);
         const double value = f(tS);
         if (std::isnan(value))
-            return Extremum{value, tS};
+            return Peak{value, tS};
         if (value > best.value)
-            best = Extremum{value, tS};
+            best = Peak{value, tS};
     }
     return best;
 }
@@ -210,9 +210,9 @@ JointMetrics computeJointMetrics(const Trajectory &tr, int joint, std::vector<Li
             const double x = rateOf(tr.jointAt(joint, t), order);
             return order == 0 ? sign * x : std::abs(x);
         };
-        const Extremum e = polynomial ? maximumAt(f, critical[static_cast<std::size_t>(order)], durationS)
+        const Peak e = polynomial ? maximumAt(f, critical[static_cast<std::size_t>(order)], durationS)
                                       : findMaximum(f, 0.0, durationS, kMetricIntervals);
-        return Peak{sign * e.value, e.t};
+        return Peak{sign * e.value, e.tS};
     };
     jm.velocity = peakOf(1, 1.0);
     jm.acceleration = peakOf(2, 1.0);

@@ -3,6 +3,7 @@
 // middle and end, and every limit it breaks, including position overshoot between the ends
 // and rates made unbounded by a step in a lower derivative (e.g. linear at its ends).
 
+#include "common/peak.h"
 #include "trajectory/trajectory.h"
 
 #include <array>
@@ -18,15 +19,9 @@ const char *quantityName(LimitQuantity quantity);
 //! "deg", "deg/s", "deg/s^2", "deg/s^3"
 const char *unitOf(LimitQuantity quantity);
 
-struct Peak
-{
-    double value = 0.0; //!< largest |x| on [0, T], unit of the quantity
-    double tS = 0.0;    //!< [s] where it occurs (the first of a plateau, approximately)
-};
-
 struct JointMetrics
 {
-    Peak velocity;         //!< [deg/s]
+    Peak velocity;         //!< [deg/s] largest |v| on [0, T]
     Peak acceleration;     //!< [deg/s^2]
     Peak jerk;             //!< [deg/s^3]
     Peak highestPosition;  //!< [deg] signed maximum of q on [0, T]

@@ -17,7 +17,7 @@ inline constexpr double kCandidateFraction = 0.9; //!< sampled local maxima belo
 
 //! Refines a maximum of f known to lie in [a, b] (unimodal there, plateaus allowed).
 template <typename F>
-Extremum refineMaximum(const F &f, double a, double b)
+Peak refineMaximum(const F &f, double a, double b)
 {
     return goldenSectionMaximum(f, a, b, peaksearch::kGoldenIterations);
 }
@@ -25,20 +25,20 @@ Extremum refineMaximum(const F &f, double a, double b)
 //! max f on [t0, t1] sampled at intervals + 1 points (intervals is clamped to
 //! 2..kMaxIntervals); a NaN sample is returned as the result.
 template <typename F>
-Extremum findMaximum(const F &f, double t0, double t1, int intervals)
+Peak findMaximum(const F &f, double t0, double t1, int intervals)
 {
     const int n = intervals < 2 ? 2 : (intervals > peaksearch::kMaxIntervals ? peaksearch::kMaxIntervals : intervals);
     const double step = (t1 - t0) / n;
     const auto at = [&](int i) { return i == n ? t1 : t0 + step * i; };
 
     double samples[peaksearch::kMaxIntervals + 1];
-    Extremum best{-INFINITY, t0};
+    Peak best{-INFINITY, t0};
     for (int i = 0; i <= n; ++i) {
         samples[i] = f(at(i));
         if (std::isnan(samples[i]))
-            return Extremum{samples[i], at(i)};
+            return Peak{samples[i], at(i)};
         if (samples[i] > best.value)
-            best = Extremum{samples[i], at(i)};
+            best = Peak{samples[i], at(i)};
     }
     const double threshold = best.value - (1.0 - peaksearch::kCandidateFraction) * std::abs(best.value);
     for (int i = 0; i <= n; ++i) {
@@ -47,7 +47,7 @@ Extremum findMaximum(const F &f, double t0, double t1, int intervals)
         const bool notFalling = i == n || samples[i] >= samples[i + 1];
         if (!rising || !notFalling || samples[i] < threshold)
             continue;
-        const Extremum refined = refineMaximum(f, at(i > 0 ? i - 1 : 0), at(i < n ? i + 1 : n));
+        const Peak refined = refineMaximum(f, at(i > 0 ? i - 1 : 0), at(i < n ? i + 1 : n));
         if (refined.value > best.value)
             best = refined;
     }
