@@ -37,6 +37,7 @@ if(SPOONBOT_BUILD_GUI)
 endif()
 # Always: the portable firmware logic also runs the simulated robot on the host.
 add_subdirectory(firmware)
+add_subdirectory(docs)
 if(SPOONBOT_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)

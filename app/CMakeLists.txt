@@ -16,7 +16,10 @@ qt_add_executable(spoonbot-cli
     cli/cmd_cycle.cpp
     cli/cmd_via.cpp
     cli/cmd_flash.cpp
-    cli/planoutput.cpp cli/planoutput.h
+    cli/planout.cpp cli/planout.h
+    cli/metricstext.cpp cli/metricstext.h
+    cli/plotoption.cpp cli/plotoption.h
+    cli/violationreport.cpp cli/violationreport.h
     cli/cycleoptions.cpp cli/cycleoptions.h
 )
 set_target_properties(spoonbot-cli PROPERTIES MACOSX_BUNDLE OFF)
@@ -24,6 +27,12 @@ target_compile_definitions(spoonbot-cli PRIVATE SPOONBOT_VERSION="${PROJECT_VERS
 target_link_libraries(spoonbot-cli PRIVATE spoonbot::core Qt6::Core)
 spoonbot_set_warnings(spoonbot-cli)
 install(TARGETS spoonbot-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# --plot draws with the engineering screen's charts (ui/), so it needs the GUI's libraries.
+if(SPOONBOT_BUILD_GUI)
+    target_compile_definitions(spoonbot-cli PRIVATE SPOONBOT_CLI_PLOTS)
+    target_link_libraries(spoonbot-cli PRIVATE spoonbot::charts)
+endif()
 
 # GUI (UI-1): the spoonbot application.
 if(SPOONBOT_BUILD_GUI)

@@ -76,10 +76,10 @@ endif()
 find_package(Qt6 6.4 QUIET COMPONENTS LinguistTools)
 if(SPOONBOT_BUILD_GUI AND TARGET Qt6::lupdate)
     set(SPOONBOT_TS_FILES ${PROJECT_SOURCE_DIR}/resources/translations/spoonbot_de.ts)
-    # The widgets, the session layer whose phase names, Feed-blocked reasons and profile
+    # The widgets (and their charts), the session layer whose phase names, Feed-blocked reasons and profile
     # errors the caregiver reads, and the link's port names.
     set(spoonbot_tr_sources ${PROJECT_SOURCE_DIR}/app/gui/main.cpp)
-    foreach(target IN ITEMS spoonbot_ui spoonbot_session spoonbot_link)
+    foreach(target IN ITEMS spoonbot_ui spoonbot_charts spoonbot_session spoonbot_link)
         get_target_property(target_dir ${target} SOURCE_DIR)
         get_target_property(target_sources ${target} SOURCES)
         foreach(source IN LISTS target_sources)

@@ -19,10 +19,9 @@ set(spoonbot_ui_shell_sources
 # engineering screen (UI-2): one line per file
 set(spoonbot_ui_engineering_sources
     engineering/boundaryeditor.cpp engineering/boundaryeditor.h
-    engineering/chartexport.cpp engineering/chartexport.h
     engineering/compareinputspanel.cpp engineering/compareinputspanel.h
-    engineering/curvecharts.cpp engineering/curvecharts.h
     engineering/engineeringscreen.cpp engineering/engineeringscreen.h
+    engineering/exportname.cpp engineering/exportname.h
     engineering/jointvectoreditor.cpp engineering/jointvectoreditor.h
     engineering/measuredview.cpp engineering/measuredview.h
     engineering/metricstable.cpp engineering/metricstable.h
@@ -40,6 +39,16 @@ set(spoonbot_ui_view3d_sources
     view3d/scenerenderer.cpp view3d/scenerenderer.h
 )
 
+# The engineering screen's charts and their pictures: also spoonbot-cli's --plot.
+add_library(spoonbot_charts STATIC
+    engineering/chartexport.cpp engineering/chartexport.h
+    engineering/curvecharts.cpp engineering/curvecharts.h
+)
+add_library(spoonbot::charts ALIAS spoonbot_charts)
+target_include_directories(spoonbot_charts PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(spoonbot_charts PUBLIC spoonbot::core Qt6::Widgets Qt6::Charts Qt6::Svg)
+spoonbot_set_warnings(spoonbot_charts)
+
 add_library(spoonbot_ui STATIC
     ${spoonbot_ui_shell_sources}
     ${spoonbot_ui_engineering_sources}
@@ -47,5 +56,5 @@ add_library(spoonbot_ui STATIC
 )
 add_library(spoonbot::ui ALIAS spoonbot_ui)
 target_include_directories(spoonbot_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(spoonbot_ui PUBLIC spoonbot::core Qt6::Widgets Qt6::Charts Qt6::Svg)
+target_link_libraries(spoonbot_ui PUBLIC spoonbot::charts spoonbot::core Qt6::Widgets Qt6::Charts Qt6::Svg)
 spoonbot_set_warnings(spoonbot_ui)

@@ -12,7 +12,6 @@ namespace spoonbot::cli {
 
 int runCoeffs(const QStringList &arguments)
 {
-    const QStringList formats = {QStringLiteral("text"), QStringLiteral("json"), QStringLiteral("csv")};
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Coefficients c0, c1, ... of q(t) = c0 + c1 t + c2 t^2 + ... per joint [deg/s^k]."));
     parser.addOption({QStringLiteral("profile"), QStringLiteral("A polynomial profile: linear|parabolic|cubic|quintic|septic|nonic|poly:N"),
@@ -20,7 +19,7 @@ int runCoeffs(const QStringList &arguments)
     addMoveOptions(parser);
     addNoLimitsOption(parser);
     Format format = Format::Text;
-    if (const auto exit = parseCommand(parser, arguments, formats, format))
+    if (const auto exit = parseCommand(parser, arguments, format))
         return *exit;
     const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")), jointCheckFromOptions(parser));
     if (!trajectory)
@@ -34,14 +33,15 @@ int runCoeffs(const QStringList &arguments)
         perJoint.push_back(Eigen::Map<const Eigen::VectorXd>(coefficients->data(), Eigen::Index(coefficients->size())));
     }
 
-    const QString note = freeEndCondition(trajectory->input().profile);
+    const QString note = QString::fromStdString(freeEndCondition(trajectory->input().profile));
     QTextStream out(stdout);
     if (format == Format::Json) {
         QJsonArray joints;
         for (int joint = 0; joint < kJointCount; ++joint)
             joints.append(QJsonObject{{QStringLiteral("joint"), joint + 1},
                                       {QStringLiteral("coefficients"), toJsonArray(perJoint[std::size_t(joint)])}});
-        QJsonObject json{{QStringLiteral("profile"), QString::fromStdString(toString(trajectory->input().profile))},
+        QJsonObject json{{QStringLiteral("schema"), QStringLiteral("spoonbot.coeffs/1")},
+                         {QStringLiteral("profile"), QString::fromStdString(toString(trajectory->input().profile))},
                          {QStringLiteral("duration_s"), trajectory->durationS()},
                          {QStringLiteral("joints"), joints}};
         if (!note.isEmpty())
@@ -52,12 +52,12 @@ int runCoeffs(const QStringList &arguments)
     if (format == Format::Csv) {
         out << "joint";
         for (Eigen::Index k = 0; k < perJoint.front().size(); ++k)
-            out << ",c" << k;
+            out << ",c" << k << (k == 0 ? QStringLiteral("_deg") : QStringLiteral("_deg_s%1").arg(k == 1 ? QString() : QString::number(k)));
         out << '\n';
         for (int joint = 0; joint < kJointCount; ++joint) {
             out << joint + 1;
             for (Eigen::Index k = 0; k < perJoint[std::size_t(joint)].size(); ++k)
-                out << ',' << QString::number(perJoint[std::size_t(joint)][k], 'g', 15);
+                out << ',' << csvNumber(perJoint[std::size_t(joint)][k]);
             out << '\n';
         }
         return kExitOk;

@@ -1,12 +1,17 @@
 // spoonbot-cli compare: several profiles of one move side by side, like the paper's Table VII
-// (velocity and acceleration at 0, T/2 and T, and their peaks), for every joint.
+// (velocity and acceleration at 0, T/2 and T, and their peaks), as spoonbot.metrics/1.
 
 #include "commandlist.h"
 #include "jsonout.h"
+#include "metricstext.h"
 #include "moveoptions.h"
 #include "options.h"
+#include "plotoption.h"
+#include "robotoption.h"
+#include "violationreport.h"
 
-#include "trajectory/metrics.h"
+#include "compare/curvemeasure.h"
+#include "export/metricsexport.h"
 
 #include <QTextStream>
 
@@ -14,109 +19,65 @@ namespace spoonbot::cli {
 
 namespace {
 
-struct Row
+//! --joints, or the joints that move in any curve (saying which are left out, on stderr).
+Result<JointMask> jointsFromOptions(const QCommandLineParser &parser, const std::vector<ComparisonCurve> &curves)
 {
-    QString profile;
-    double durationS = 0.0;
-    TrajectoryMetrics metrics;
-};
-
-struct Quantity
-{
-    const char *name;
-    double JointSample::*field;
-    Peak JointMetrics::*peak;
-};
-
-constexpr Quantity kQuantities[] = {
-    {"velocity", &JointSample::vDegS, &JointMetrics::velocity},
-    {"acceleration", &JointSample::aDegS2, &JointMetrics::acceleration},
-};
-
-QJsonObject quantityJson(const JointMetrics &m, const Quantity &q)
-{
-    return {{QStringLiteral("start"), m.start.*q.field},
-            {QStringLiteral("middle"), m.middle.*q.field},
-            {QStringLiteral("end"), m.end.*q.field},
-            {QStringLiteral("peak"), (m.*q.peak).value},
-            {QStringLiteral("peak_t"), (m.*q.peak).tS}};
-}
-
-void printJsonRows(const std::vector<Row> &rows)
-{
-    QJsonArray profiles;
-    for (const Row &row : rows) {
-        QJsonArray joints;
-        for (int joint = 0; joint < kJointCount; ++joint) {
-            const JointMetrics &m = row.metrics.joints[std::size_t(joint)];
-            QJsonObject object{{QStringLiteral("joint"), joint + 1}};
-            for (const Quantity &q : kQuantities)
-                object.insert(QString::fromLatin1(q.name), quantityJson(m, q));
-            joints.append(object);
-        }
-        profiles.append(QJsonObject{{QStringLiteral("profile"), row.profile},
-                                    {QStringLiteral("duration_s"), row.durationS},
-                                    {QStringLiteral("joints"), joints}});
-    }
-    printJson({{QStringLiteral("profiles"), profiles}});
-}
-
-void printTable(const std::vector<Row> &rows, bool csv)
-{
-    QTextStream out(stdout);
-    const QString separator = csv ? QStringLiteral(",") : QStringLiteral("  ");
-    auto cell = [csv](const QString &text, int width) { return csv ? text : text.rightJustified(width); };
-    auto number = [&](double value) { return cell(QString::number(value, 'f', csv ? 9 : 3), 10); };
-    out << QStringList{cell(QStringLiteral("profile"), 10), cell(QStringLiteral("joint"), 5),
-                       cell(QStringLiteral("quantity"), 12), cell(QStringLiteral("t=0"), 10),
-                       cell(QStringLiteral("t=T/2"), 10), cell(QStringLiteral("t=T"), 10),
-                       cell(QStringLiteral("peak"), 10), cell(QStringLiteral("T [s]"), 10)}
-               .join(separator)
-        << '\n';
-    for (const Row &row : rows) {
-        for (int joint = 0; joint < kJointCount; ++joint) {
-            const JointMetrics &m = row.metrics.joints[std::size_t(joint)];
-            for (const Quantity &q : kQuantities) {
-                out << QStringList{cell(row.profile, 10), cell(QString::number(joint + 1), 5),
-                                   cell(QString::fromLatin1(q.name), 12), number(m.start.*q.field),
-                                   number(m.middle.*q.field), number(m.end.*q.field),
-                                   number((m.*q.peak).value), number(row.durationS)}
-                           .join(separator)
-                    << '\n';
-            }
-        }
-    }
-    if (!csv)
-        out << "velocity in deg/s, acceleration in deg/s^2\n";
+    if (parser.isSet(QStringLiteral("joints")))
+        return parseJointNumbers(parser.value(QStringLiteral("joints")), QStringLiteral("joints"));
+    const JointMask mask = movingJoints(curves);
+    QStringList still;
+    for (int j = 0; j < kJointCount; ++j)
+        if (!mask[std::size_t(j)])
+            still << QString::number(j + 1);
+    if (!still.isEmpty())
+        QTextStream(stderr) << "spoonbot-cli: note: joints " << still.join(QLatin1Char(','))
+                            << " do not move and are not listed (--joints 1,2,3,4,5 lists them)" << Qt::endl;
+    return mask;
 }
 
 } // namespace
 
 int runCompare(const QStringList &arguments)
 {
-    const QStringList formats = {QStringLiteral("text"), QStringLiteral("json"), QStringLiteral("csv")};
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral("Velocity and acceleration of several profiles at 0, T/2, T and their peaks."));
     parser.addOption({QStringLiteral("profiles"), QStringLiteral("Comma-separated profile names."), QStringLiteral("names"),
                       QStringLiteral("parabolic,cubic,septic,nonic")});
+    parser.addOption({QStringLiteral("joints"),
+                      QStringLiteral("Joints to list, e.g. 5 or 1,2,3,4,5 (default: those that move)."),
+                      QStringLiteral("J,...")});
     addMoveOptions(parser);
     addNoLimitsOption(parser);
+    addPlotOptions(parser);
+    addStrictOption(parser);
     Format format = Format::Text;
-    if (const auto exit = parseCommand(parser, arguments, formats, format))
+    if (const auto exit = parseCommand(parser, arguments, format))
         return *exit;
-    std::vector<Row> rows;
+    const auto model = robotFromOptions(parser);
+    if (!model)
+        return failInput(model.error());
+    std::vector<ComparisonCurve> curves;
     for (const QString &name : parser.value(QStringLiteral("profiles")).split(QLatin1Char(','))) {
         const auto trajectory = planFromOptions(parser, name.trimmed(), jointCheckFromOptions(parser));
         if (!trajectory)
             return failInput(trajectory.error());
-        rows.push_back({QString::fromStdString(toString(trajectory->input().profile)), trajectory->durationS(),
-                        computeMetrics(*trajectory)});
+        curves.push_back(measureTrajectory(*trajectory, *model));
     }
-    if (format == Format::Json)
-        printJsonRows(rows);
-    else
-        printTable(rows, format == Format::Csv);
-    return kExitOk;
+    const auto joints = jointsFromOptions(parser, curves);
+    if (!joints)
+        return failInput(joints.error());
+    if (const Status plotted = plotFromOptions(parser, curves, *joints); !plotted)
+        return fail(plotted.error());
+    switch (format) {
+    case Format::Csv: printBytes(metricsToCsv(curves, *joints)); break;
+    case Format::Json: printBytes(metricsToJson(curves, *joints)); break;
+    case Format::Text: {
+        QTextStream out(stdout);
+        printMetricsText(out, curves, *joints);
+        break;
+    }
+    }
+    return reportViolations(parser, curves, format);
 }
 
 } // namespace spoonbot::cli

@@ -1,17 +1,20 @@
-// spoonbot-cli cycle: the whole feeding cycle of one press of Feed, from a poses file.
+// spoonbot-cli cycle: the whole feeding cycle of one press of Feed, from a poses file
+// (spoonbot.samples/1).
 
 #include "commandlist.h"
 #include "cycleoptions.h"
-#include "jsonout.h"
 #include "options.h"
-#include "planoutput.h"
+#include "planout.h"
+#include "plotoption.h"
 #include "robotoption.h"
+#include "violationreport.h"
+
+#include "compare/curvemeasure.h"
 
 namespace spoonbot::cli {
 
 int runCycle(const QStringList &arguments)
 {
-    const QStringList formats = {QStringLiteral("json"), QStringLiteral("csv")};
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "Plan the feeding cycle home > bowl (dip, scoop, lift) > transit > slow approach > mouth > dwell > "
@@ -19,8 +22,10 @@ int runCycle(const QStringList &arguments)
     addCycleOptions(parser, QStringLiteral("poses"));
     parser.addOption({QStringLiteral("profile"), QStringLiteral("Profile of the lines and stop-mode legs."), QStringLiteral("name")});
     parser.addOption({QStringLiteral("rate"), QStringLiteral("Sampling rate [Hz]."), QStringLiteral("Hz"), QStringLiteral("50")});
+    addPlotOptions(parser);
+    addStrictOption(parser);
     Format format = Format::Text;
-    if (const auto exit = parseCommand(parser, arguments, formats, format))
+    if (const auto exit = parseCommand(parser, arguments, format))
         return *exit;
     const auto model = robotFromOptions(parser);
     if (!model)
@@ -41,22 +46,13 @@ int runCycle(const QStringList &arguments)
     const double holdAtS = plan.durationS();
     if (planned->afterContinue)
         plan.append(*planned->afterContinue);
-    const auto samples = plan.sample(*rate);
-    if (!samples)
-        return failInput(samples.error());
-    if (format == Format::Csv) {
-        printPlanCsv(plan, *samples);
-        return kExitOk;
-    }
-    QJsonObject out = planToJson(plan, *samples);
+    QJsonObject context{{QStringLiteral("preset"), QString::fromLatin1(presetName(file->parameters.preset))},
+                        {QStringLiteral("mode"), QString::fromLatin1(viaModeName(file->parameters.mode))}};
     if (planned->afterContinue)
-        out.insert(QStringLiteral("hold_at_s"), holdAtS);
-    out.insert(QStringLiteral("preset"), QString::fromLatin1(presetName(file->parameters.preset)));
-    out.insert(QStringLiteral("mode"), QString::fromLatin1(viaModeName(file->parameters.mode)));
-    out.insert(QStringLiteral("profile"), QString::fromStdString(toString(file->parameters.profile)));
-    out.insert(QStringLiteral("metrics"), metricsToJson(computePlanMetrics(plan, *model)));
-    printJson(out);
-    return kExitOk;
+        context.insert(QStringLiteral("hold_at_s"), holdAtS);
+    ComparisonCurve curve = measurePlan(QStringLiteral("cycle"), plan, *model, kDefaultMetricsRateHz);
+    curve.profile = file->parameters.profile;
+    return printPlan(parser, curve, *rate, format, context);
 }
 
 } // namespace spoonbot::cli

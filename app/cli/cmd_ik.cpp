@@ -7,6 +7,7 @@
 
 #include "kinematics/iksolverspoonsearch.h"
 
+#include <QByteArrayList>
 #include <QTextStream>
 
 namespace spoonbot::cli {
@@ -26,7 +27,7 @@ int runIk(const QStringList &arguments)
     parser.addOption({QStringLiteral("pitch"), QStringLiteral("Spoon handle above horizontal [deg] (0 = level)."), QStringLiteral("deg"), QStringLiteral("0")});
     parser.addOption({QStringLiteral("seed"), QStringLiteral("Prefer the solution nearest these angles [deg]."), QStringLiteral("J1,...,J5")});
     Format format = Format::Text;
-    if (const auto exit = parseCommand(parser, arguments, {QStringLiteral("text"), QStringLiteral("json")}, format))
+    if (const auto exit = parseCommand(parser, arguments, format))
         return *exit;
     if (!parser.isSet(QStringLiteral("position")))
         return failInput(QStringLiteral("--position is required (X,Y,Z in mm)"));
@@ -59,13 +60,24 @@ int runIk(const QStringList &arguments)
         return failInput(joints.error());
     const IkDiagnostics &diagnostics = solver.diagnostics();
     if (format == Format::Json) {
-        printJson({{QStringLiteral("joints_deg"), toJsonArray(*joints)},
+        printJson({{QStringLiteral("schema"), QStringLiteral("spoonbot.ik/1")},
+                   {QStringLiteral("joints_deg"), toJsonArray(*joints)},
                    {QStringLiteral("residual_mm"), diagnostics.residualMm},
                    {QStringLiteral("residual_pitch_deg"), diagnostics.residualPitchDeg},
                    {QStringLiteral("evaluations"), diagnostics.evaluations}});
         return kExitOk;
     }
     QTextStream out(stdout);
+    if (format == Format::Csv) {
+        out << "q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,residual_mm,residual_pitch_deg,evaluations\n";
+        QByteArrayList row;
+        for (const double value : *joints)
+            row << csvNumber(value);
+        row << csvNumber(diagnostics.residualMm) << csvNumber(diagnostics.residualPitchDeg)
+            << QByteArray::number(diagnostics.evaluations);
+        out << row.join(',') << '\n';
+        return kExitOk;
+    }
     out << "joints_deg: " << joinNumbers(*joints, 4) << '\n';
     out << "residual_mm: " << QString::number(diagnostics.residualMm, 'g', 3) << '\n';
     return kExitOk;

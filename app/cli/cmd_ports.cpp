@@ -1,6 +1,7 @@
 // spoonbot-cli ports: the robots spoonbot can connect to (likely Arduinos first, and "sim").
 
 #include "commandlist.h"
+#include "jsonout.h"
 #include "options.h"
 
 #include "link/portdiscovery.h"
@@ -15,11 +16,31 @@ int runPorts(const QStringList &arguments)
     parser.setApplicationDescription(
         QStringLiteral("Serial ports and the simulated robot. '*' marks a likely Arduino Mega (by USB id); "
                        "the first line is the default. A pty path can always be given to run --port."));
-    if (const auto exit = parseArguments(parser, arguments))
+    Format format = Format::Text;
+    if (const auto exit = parseFormatCommand(parser, arguments, format))
         return *exit;
-    QTextStream out(stdout);
     const QList<link::PortEntry> ports = link::discoverPorts();
     const QString defaultPort = ports.first().portName;
+    if (format == Format::Json) {
+        QJsonArray list;
+        for (const link::PortEntry &port : ports)
+            list.append(QJsonObject{{QStringLiteral("port"), port.portName},
+                                    {QStringLiteral("name"), port.displayName},
+                                    {QStringLiteral("system_path"), port.systemPath},
+                                    {QStringLiteral("likely_arduino"), port.likelyArduino},
+                                    {QStringLiteral("simulated"), port.simulated},
+                                    {QStringLiteral("default"), port.portName == defaultPort}});
+        printJson({{QStringLiteral("schema"), QStringLiteral("spoonbot.ports/1")}, {QStringLiteral("ports"), list}});
+        return kExitOk;
+    }
+    QTextStream out(stdout);
+    if (format == Format::Csv) {
+        out << "port,name,system_path,likely_arduino,simulated,default\n";
+        for (const link::PortEntry &port : ports)
+            out << csvText(port.portName) << ',' << csvText(port.displayName) << ',' << csvText(port.systemPath) << ','
+                << int(port.likelyArduino) << ',' << int(port.simulated) << ',' << int(port.portName == defaultPort) << '\n';
+        return kExitOk;
+    }
     for (const link::PortEntry &port : ports) {
         out << (port.likelyArduino ? "* " : "  ") << port.portName.leftJustified(14) << ' ' << port.displayName;
         if (!port.systemPath.isEmpty() && port.systemPath != port.portName)

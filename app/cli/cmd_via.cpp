@@ -1,10 +1,14 @@
-// spoonbot-cli via: a multi-segment move through waypoints, stopping at each or smooth through.
+// spoonbot-cli via: a multi-segment move through waypoints, stopping at each or smooth through
+// (spoonbot.samples/1).
 
 #include "commandlist.h"
-#include "jsonout.h"
 #include "options.h"
-#include "planoutput.h"
+#include "planout.h"
+#include "plotoption.h"
 #include "robotoption.h"
+#include "violationreport.h"
+
+#include "compare/curvemeasure.h"
 
 #include "cycle/viaplanner.h"
 
@@ -12,7 +16,6 @@ namespace spoonbot::cli {
 
 int runVia(const QStringList &arguments)
 {
-    const QStringList formats = {QStringLiteral("json"), QStringLiteral("csv")};
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "Plan a move through joint-space waypoints: stop at each (rest-to-rest segments of the profile) "
@@ -25,8 +28,10 @@ int runVia(const QStringList &arguments)
     parser.addOption({QStringLiteral("times"), QStringLiteral("Segment durations T1,T2,... [s]; omitted = from the limits."),
                       QStringLiteral("list")});
     parser.addOption({QStringLiteral("rate"), QStringLiteral("Sampling rate [Hz]."), QStringLiteral("Hz"), QStringLiteral("50")});
+    addPlotOptions(parser);
+    addStrictOption(parser);
     Format format = Format::Text;
-    if (const auto exit = parseCommand(parser, arguments, formats, format))
+    if (const auto exit = parseCommand(parser, arguments, format))
         return *exit;
     const auto model = robotFromOptions(parser);
     if (!model)
@@ -64,19 +69,9 @@ int runVia(const QStringList &arguments)
     const Result<JointPlan> plan = planVia(in);
     if (!plan)
         return failInput(plan.error());
-    const auto samples = plan->sample(*rate);
-    if (!samples)
-        return failInput(samples.error());
-    if (format == Format::Csv) {
-        printPlanCsv(*plan, *samples);
-        return kExitOk;
-    }
-    QJsonObject out = planToJson(*plan, *samples);
-    out.insert(QStringLiteral("mode"), QString::fromLatin1(viaModeName(in.mode)));
-    out.insert(QStringLiteral("profile"), QString::fromStdString(toString(in.profile)));
-    out.insert(QStringLiteral("metrics"), metricsToJson(computePlanMetrics(*plan, *model)));
-    printJson(out);
-    return kExitOk;
+    ComparisonCurve curve = measurePlan(QStringLiteral("via"), *plan, *model, kDefaultMetricsRateHz);
+    curve.profile = in.profile;
+    return printPlan(parser, curve, *rate, format, {{QStringLiteral("mode"), QString::fromLatin1(viaModeName(in.mode))}});
 }
 
 } // namespace spoonbot::cli

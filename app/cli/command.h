@@ -10,6 +10,7 @@ enum ExitCode {
     kExitOk = 0,
     kExitFailure = 1,  //!< the robot or the link failed while running
     kExitBadInput = 2, //!< bad arguments, unreachable target, limit violation
+    kExitViolation = 3, //!< --strict: the plan was printed, but it breaks a joint limit
 };
 
 struct Command

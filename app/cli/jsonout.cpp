@@ -1,13 +1,22 @@
 #include "jsonout.h"
 
-#include <QJsonDocument>
+#include "export/jsonrows.h"
+
 #include <QTextStream>
+
+#include <cstdio>
 
 namespace spoonbot::cli {
 
 void printJson(const QJsonObject &object)
 {
-    QTextStream(stdout) << QJsonDocument(object).toJson(QJsonDocument::Indented);
+    printBytes(toJsonRows(object));
+}
+
+void printBytes(const QByteArray &bytes)
+{
+    std::fwrite(bytes.constData(), 1, std::size_t(bytes.size()), stdout);
+    std::fflush(stdout);
 }
 
 QString joinNumbers(const Eigen::VectorXd &values, int decimals)

@@ -19,8 +19,10 @@ QJsonArray toJsonArray(const Vector &values)
     return array;
 }
 
-//! Writes `object` as indented JSON to stdout.
+//! Writes `object` to stdout as JSON, indented, each array of plain values on one line.
 void printJson(const QJsonObject &object);
+//! Writes `bytes` to stdout as they are.
+void printBytes(const QByteArray &bytes);
 
 //! "v1, v2, ..." with `decimals` digits after the point.
 QString joinNumbers(const Eigen::VectorXd &values, int decimals);

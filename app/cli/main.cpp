@@ -2,6 +2,7 @@
 
 #include "command.h"
 #include "options.h"
+#include "plotoption.h"
 
 #include <QCoreApplication>
 #include <QTextStream>
@@ -23,7 +24,7 @@ void printUsage(QTextStream &out)
 
 int main(int argc, char *argv[])
 {
-    QCoreApplication app(argc, argv);
+    const auto app = makeApplication(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("spoonbot-cli"));
     QCoreApplication::setApplicationVersion(QStringLiteral(SPOONBOT_VERSION));
 

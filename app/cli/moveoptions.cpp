@@ -42,9 +42,6 @@ constexpr JointOption kBoundaryOptions[] = {
     {"sf", "deg/s^4", "End snap per joint [deg/s^4].", {-kMaxSnapDegS4, kMaxSnapDegS4}},
 };
 
-//! Derivative names by order, for the end condition a polynomial leaves free.
-constexpr const char *kDerivativeNames[] = {"position", "velocity", "acceleration", "jerk", "snap"};
-
 void addJointOption(QCommandLineParser &parser, const JointOption &option)
 {
     parser.addOption({QString::fromLatin1(option.name), QString::fromLatin1(option.help),
@@ -152,17 +149,6 @@ Result<Trajectory> planFromOptions(const QCommandLineParser &parser, const QStri
                          .toStdString()};
     }
     return trajectory;
-}
-
-QString freeEndCondition(const ProfileSpec &profile)
-{
-    if (profile.kind != ProfileKind::Polynomial || profile.order % 2 != 0)
-        return {};
-    const int free = endConditionCount(profile.order); // the first derivative the end does not fix
-    const QString name = free < int(std::size(kDerivativeNames))
-                             ? QString::fromLatin1(kDerivativeNames[free])
-                             : QStringLiteral("derivative %1").arg(free);
-    return QStringLiteral("poly:%1 leaves the end %2 free").arg(profile.order).arg(name);
 }
 
 } // namespace spoonbot::cli

@@ -25,8 +25,4 @@ Result<TrajectoryInput> moveFromOptions(const QCommandLineParser &parser, const 
 //! than kMaxDurationS is refused.
 Result<Trajectory> planFromOptions(const QCommandLineParser &parser, const QString &profileName, JointCheck check);
 
-//! "poly:2 leaves the end velocity free" for an even-order polynomial (its end fixes one
-//! derivative fewer than its start), else empty.
-QString freeEndCondition(const ProfileSpec &profile);
-
 } // namespace spoonbot::cli

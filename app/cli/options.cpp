@@ -10,21 +10,26 @@
 
 namespace spoonbot::cli {
 
-void addFormatOption(QCommandLineParser &parser, const QStringList &allowed)
+namespace {
+
+const QStringList kFormats = {QStringLiteral("text"), QStringLiteral("json"), QStringLiteral("csv")};
+
+} // namespace
+
+void addFormatOption(QCommandLineParser &parser)
 {
     parser.addOption({QStringLiteral("format"),
-                      QStringLiteral("Output format: %1 (default %2).")
-                          .arg(allowed.join(QLatin1Char('|')), allowed.first()),
-                      QStringLiteral("format"), allowed.first()});
+                      QStringLiteral("Output format: text|json|csv (default text; JSON and CSV as in docs/export-schema.md)."),
+                      QStringLiteral("format"), kFormats.first()});
 }
 
-Result<Format> formatOption(const QCommandLineParser &parser, const QStringList &allowed)
+Result<Format> formatOption(const QCommandLineParser &parser)
 {
     const QString value = parser.value(QStringLiteral("format"));
-    if (!allowed.contains(value)) {
+    if (!kFormats.contains(value)) {
         return Error{ErrorCode::InvalidArgument,
                      QStringLiteral("--format is '%1'; must be one of %2")
-                         .arg(value, allowed.join(QLatin1Char('|')))
+                         .arg(value, kFormats.join(QLatin1Char('|')))
                          .toStdString()};
     }
     if (value == QLatin1String("json"))
@@ -110,6 +115,25 @@ Result<JointVector> parseJointList(const QString &text, const QString &option, c
     return joints;
 }
 
+Result<JointMask> parseJointNumbers(const QString &text, const QString &option)
+{
+    JointMask mask{};
+    const QStringList parts = text.split(QLatin1Char(','));
+    for (int i = 0; i < parts.size(); ++i) {
+        bool ok = false;
+        const int joint = parts[i].trimmed().toInt(&ok);
+        if (!ok || joint < 1 || joint > kJointCount) {
+            return invalid(QStringLiteral("--%1 item %2 is '%3'; must be a joint number 1…%4")
+                               .arg(option)
+                               .arg(i + 1)
+                               .arg(parts[i])
+                               .arg(kJointCount));
+        }
+        mask[std::size_t(joint - 1)] = true;
+    }
+    return mask;
+}
+
 void addNoLimitsOption(QCommandLineParser &parser)
 {
     parser.addOption({QStringLiteral("no-limits"),
@@ -166,14 +190,18 @@ std::optional<int> parseArguments(QCommandLineParser &parser, const QStringList 
     return std::nullopt;
 }
 
-std::optional<int> parseCommand(QCommandLineParser &parser, const QStringList &arguments,
-                                const QStringList &formats, Format &format)
+std::optional<int> parseCommand(QCommandLineParser &parser, const QStringList &arguments, Format &format)
 {
     addRobotOption(parser);
-    addFormatOption(parser, formats);
+    return parseFormatCommand(parser, arguments, format);
+}
+
+std::optional<int> parseFormatCommand(QCommandLineParser &parser, const QStringList &arguments, Format &format)
+{
+    addFormatOption(parser);
     if (const auto exit = parseArguments(parser, arguments))
         return exit;
-    const auto parsed = formatOption(parser, formats);
+    const auto parsed = formatOption(parser);
     if (!parsed)
         return failInput(parsed.error());
     format = *parsed;
@@ -189,6 +217,12 @@ int failInput(const QString &message)
 int failInput(const Error &error)
 {
     return failInput(QString::fromStdString(error.toString()));
+}
+
+int fail(const Error &error)
+{
+    failInput(error);
+    return error.code == ErrorCode::Io || error.code == ErrorCode::DiskFull ? kExitFailure : kExitBadInput;
 }
 
 } // namespace spoonbot::cli

@@ -3,6 +3,7 @@
 
 #include "common/error.h"
 #include "common/types.h"
+#include "export/exportschema.h"
 #include "protocol/protocol.h"
 #include "robot/robotmodel.h"
 
@@ -17,9 +18,9 @@ namespace spoonbot::cli {
 
 enum class Format { Text, Json, Csv };
 
-//! Adds --format with the given allowed values (the first is the default).
-void addFormatOption(QCommandLineParser &parser, const QStringList &allowed);
-Result<Format> formatOption(const QCommandLineParser &parser, const QStringList &allowed);
+//! Adds --format text|json|csv (default text): every subcommand that prints data takes all three.
+void addFormatOption(QCommandLineParser &parser);
+Result<Format> formatOption(const QCommandLineParser &parser);
 
 //! Inclusive bounds of an option's value [the option's unit]; the default is any finite number.
 struct NumberRange
@@ -47,6 +48,9 @@ Result<JointVector> parseJointList(const QString &text, const QString &option, c
 Result<double> parseNumber(const QString &text, const QString &option, const QString &unit,
                            NumberRange range = {});
 
+//! "5" or "1,3,5": joint numbers (1-based, as everywhere on the command line) → a mask.
+Result<JointMask> parseJointNumbers(const QString &text, const QString &option);
+
 //! How joint angles given on the command line are checked.
 enum class JointCheck {
     Robot,               //!< within the robot's range of each joint; nothing overrides it
@@ -66,14 +70,17 @@ Result<JointVector> parseJointAngles(const QString &text, const QString &option,
 //! (kExitOk after printing --help, kExitBadInput after printing a parse error).
 std::optional<int> parseArguments(QCommandLineParser &parser, const QStringList &arguments);
 
-//! What most subcommands share: adds --robot, --format (`formats`, the first is the default)
-//! and --help, then parses. Returns std::nullopt with `format` set to go on, or the exit code
-//! to return at once.
-std::optional<int> parseCommand(QCommandLineParser &parser, const QStringList &arguments,
-                                const QStringList &formats, Format &format);
+//! What most subcommands share: adds --robot, --format and --help, then parses. Returns
+//! std::nullopt with `format` set to go on, or the exit code to return at once.
+std::optional<int> parseCommand(QCommandLineParser &parser, const QStringList &arguments, Format &format);
+//! parseCommand without --robot.
+std::optional<int> parseFormatCommand(QCommandLineParser &parser, const QStringList &arguments, Format &format);
 
 //! Prints "spoonbot-cli: <message>" to stderr and returns kExitBadInput.
 int failInput(const QString &message);
 int failInput(const Error &error);
+//! Prints the error like failInput; returns kExitFailure for a file that could not be
+//! written (Io, DiskFull), else kExitBadInput.
+int fail(const Error &error);
 
 } // namespace spoonbot::cli

@@ -4,6 +4,7 @@
 
 #include "compare/comparisoncurve.h"
 #include "compare/comparisoninput.h"
+#include "compare/curvemeasure.h"
 #include "robot/robotmodel.h"
 
 #include <vector>
@@ -19,8 +20,8 @@ public:
     //! a curve that cannot be planned carries its error and no samples.
     std::vector<ComparisonCurve> plan(const ComparisonInput &input) const;
 
-    //! Chart samples per curve over [0, T] [count]: dense enough for jerk steps to show.
-    static constexpr int kChartSamples = 401;
+    //! Chart samples per curve over [0, T] [count] (curvemeasure.h).
+    static constexpr int kChartSamples = spoonbot::kChartSamples;
     //! Sampling of tip speed, tilt and spill on a via path [Hz]: interactive, peaks within
     //! ~1 %. A single move takes them at its chart samples instead (compare/tipmotion.h).
     static constexpr double kTaskMetricsRateHz = 200.0;

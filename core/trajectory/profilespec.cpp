@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <iterator>
 
 namespace spoonbot {
 
@@ -25,7 +26,7 @@ Error unknownProfile(const std::string &name)
     return Error{ErrorCode::InvalidArgument,
                  "unknown profile \"" + name
                      + "\"; expected linear, parabolic, cubic, quintic, septic, nonic, poly:N (N = 1.."
-                     + std::to_string(kMaxPolynomialOrder) + "), lspb, cycloidal or scurve",
+                     + std::to_string(kMaxPolynomialOrder) + "), trapezoidal (or lspb), cycloidal or scurve",
                  -1};
 }
 
@@ -37,7 +38,7 @@ Result<ProfileSpec> parseProfile(const std::string &name)
         if (name == named.name)
             return ProfileSpec{ProfileKind::Polynomial, named.order};
     }
-    if (name == "lspb")
+    if (name == "trapezoidal" || name == "lspb")
         return ProfileSpec{ProfileKind::Lspb, 0};
     if (name == "cycloidal")
         return ProfileSpec{ProfileKind::Cycloidal, 0};
@@ -65,7 +66,7 @@ Result<ProfileSpec> parseProfile(const std::string &name)
 std::string toString(const ProfileSpec &profile)
 {
     switch (profile.kind) {
-    case ProfileKind::Lspb: return "lspb";
+    case ProfileKind::Lspb: return "trapezoidal";
     case ProfileKind::Cycloidal: return "cycloidal";
     case ProfileKind::SCurve: return "scurve";
     case ProfileKind::Polynomial: break;
@@ -80,6 +81,17 @@ std::string toString(const ProfileSpec &profile)
 int startConditionCount(int order) { return order / 2 + 1; }
 
 int endConditionCount(int order) { return (order + 1) / 2; }
+
+std::string freeEndCondition(const ProfileSpec &profile)
+{
+    if (profile.kind != ProfileKind::Polynomial || profile.order % 2 != 0)
+        return {};
+    static constexpr const char *kDerivativeNames[] = {"position", "velocity", "acceleration", "jerk", "snap"};
+    const int free = endConditionCount(profile.order); // the first derivative the end does not fix
+    const std::string name = free < int(std::size(kDerivativeNames)) ? std::string(kDerivativeNames[free])
+                                                                     : "derivative " + std::to_string(free);
+    return "poly:" + std::to_string(profile.order) + " leaves the end " + name + " free";
+}
 
 int boundedRateCount(const ProfileSpec &profile)
 {

@@ -13,7 +13,7 @@ inline constexpr int kMaxPolynomialOrder = 15;
 
 enum class ProfileKind {
     Polynomial, //!< order 1 = linear, 2 = parabolic (paper), 3 cubic, 5 quintic, 7 septic, 9 nonic
-    Lspb,       //!< linear segment with parabolic blends (trapezoidal velocity)
+    Lspb,       //!< linear segment with parabolic blends: "trapezoidal", the velocity's shape
     Cycloidal,  //!< s = tau - sin(2 pi tau) / (2 pi)
     SCurve,     //!< 7-phase double-S, piecewise-constant jerk
 };
@@ -30,11 +30,12 @@ struct ProfileSpec
     bool operator!=(const ProfileSpec &o) const { return !(*this == o); }
 };
 
-//! "linear", "parabolic", "cubic", "quintic", "septic", "nonic", "poly:N", "lspb",
-//! "cycloidal", "scurve"; anything else is InvalidArgument naming the accepted names.
+//! "linear", "parabolic", "cubic", "quintic", "septic", "nonic", "poly:N", "trapezoidal"
+//! (or "lspb"), "cycloidal", "scurve"; anything else is InvalidArgument naming the accepted names.
 Result<ProfileSpec> parseProfile(const std::string &name);
 
-//! Canonical name: named orders print by name ("septic"), others as "poly:N".
+//! Canonical name: named orders print by name ("septic"), others as "poly:N"; LSPB as
+//! "trapezoidal", the name people use for it.
 std::string toString(const ProfileSpec &profile);
 
 //! Boundary derivatives a polynomial of `order` fixes at the start: 0..k (count k+1).
@@ -43,6 +44,10 @@ std::string toString(const ProfileSpec &profile);
 int startConditionCount(int order);
 //! Boundary derivatives a polynomial of `order` fixes at the end (see startConditionCount).
 int endConditionCount(int order);
+
+//! "poly:2 leaves the end velocity free" for an even-order polynomial (its end fixes one
+//! derivative fewer than its start), else empty.
+std::string freeEndCondition(const ProfileSpec &profile);
 
 //! How many rate limits (1 = velocity, 2 = + acceleration, 3 = + jerk) the profile can
 //! honour. A profile whose m-th derivative may jump at an end (or at a blend) has an

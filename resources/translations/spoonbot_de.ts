@@ -1424,8 +1424,8 @@
     </message>
     <message>
         <location line="+1"/>
-        <source>LSPB</source>
-        <translation>LSPB</translation>
+        <source>trapezoidal (LSPB)</source>
+        <translation>trapezförmig (LSPB)</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -1,6 +1,7 @@
 // Runs the built spoonbot-cli and checks its outputs, formats and exit codes.
 
 #include "clirun.h"
+#include "common/samplesjson.h"
 #include "common/testmain.h"
 
 #include <QJsonArray>
@@ -10,7 +11,10 @@
 
 namespace {
 
+using spoonbot::test::curveOf;
+using spoonbot::test::jointMetrics;
 using spoonbot::test::runCli;
+using spoonbot::test::sampleValue;
 using Run = spoonbot::test::CliRun;
 
 QJsonObject runJson(const QStringList &arguments)
@@ -127,20 +131,21 @@ private slots:
         QFETCH(double, peakV);
         const QJsonObject plan = runJson(QStringList{QStringLiteral("plan"), QStringLiteral("--profile"), profile,
                                                      QStringLiteral("--at"), QStringLiteral("0,3,6")} + kPaperMove);
-        QCOMPARE(plan[QStringLiteral("profile")].toString(), profile);
-        QCOMPARE(plan[QStringLiteral("duration_s")].toDouble(), 6.0);
-        const QJsonArray samples = plan[QStringLiteral("samples")].toArray();
-        QCOMPARE(samples.size(), 3);
-        QVERIFY(qAbs(at(samples[0][QStringLiteral("q")], 4) - -101.0) < 1e-9);
-        QVERIFY(qAbs(at(samples[2][QStringLiteral("q")], 4) - 0.5) < 1e-9);
-        QVERIFY(qAbs(at(samples[0][QStringLiteral("v")], 4)) < 1e-9);
-        QVERIFY(qAbs(at(samples[1][QStringLiteral("v")], 4) - vMiddle) < 1e-9);
-        QVERIFY(qAbs(at(samples[2][QStringLiteral("v")], 4) - vEnd) < 1e-9);
-        QVERIFY(qAbs(at(samples[0][QStringLiteral("a")], 4) - aStart) < 1e-9);
-        const QJsonObject metrics = plan[QStringLiteral("metrics")].toObject();
-        QVERIFY(qAbs(at(metrics[QStringLiteral("peak_velocity")], 4) - peakV) < 1e-6);
-        QCOMPARE(metrics[QStringLiteral("peak_acceleration")].toArray().size(), 5);
-        QCOMPARE(metrics[QStringLiteral("peak_jerk")].toArray().size(), 5);
+        QCOMPARE(plan[QStringLiteral("schema")].toString(), QStringLiteral("spoonbot.samples/1"));
+        QCOMPARE(plan[QStringLiteral("units")][QStringLiteral("v")].toString(), QStringLiteral("deg/s"));
+        const QJsonObject curve = curveOf(plan);
+        QCOMPARE(curve[QStringLiteral("profile")].toString(), profile);
+        QCOMPARE(curve[QStringLiteral("duration_s")].toDouble(), 6.0);
+        QCOMPARE(curve[QStringLiteral("samples")].toArray().size(), 3);
+        QCOMPARE(sampleValue(plan, 1, QStringLiteral("t_s")), 3.0);
+        QVERIFY(qAbs(sampleValue(plan, 0, QStringLiteral("q5_deg")) - -101.0) < 1e-9);
+        QVERIFY(qAbs(sampleValue(plan, 2, QStringLiteral("q5_deg")) - 0.5) < 1e-9);
+        QVERIFY(qAbs(sampleValue(plan, 0, QStringLiteral("v5_deg_s"))) < 1e-9);
+        QVERIFY(qAbs(sampleValue(plan, 1, QStringLiteral("v5_deg_s")) - vMiddle) < 1e-9);
+        QVERIFY(qAbs(sampleValue(plan, 2, QStringLiteral("v5_deg_s")) - vEnd) < 1e-9);
+        QVERIFY(qAbs(sampleValue(plan, 0, QStringLiteral("a5_deg_s2")) - aStart) < 1e-9);
+        QVERIFY(qAbs(jointMetrics(plan, 5)[QStringLiteral("peak_velocity_deg_s")].toDouble() - peakV) < 1e-6);
+        QCOMPARE(curve[QStringLiteral("metrics")][QStringLiteral("joints")].toArray().size(), 5);
     }
 
     void planCsvHasHeaderAndRows()
@@ -150,10 +155,16 @@ private slots:
                                            QStringLiteral("csv")} + kPaperMove);
         QCOMPARE(run.exitCode, 0);
         const QList<QByteArray> lines = run.out.trimmed().split('\n');
-        QCOMPARE(lines.first(), QByteArray("t,q1,q2,q3,q4,q5,v1,v2,v3,v4,v5,a1,a2,a3,a4,a5,j1,j2,j3,j4,j5"));
+        QCOMPARE(lines.first(), QByteArray("curve,phase,t_s,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,v1_deg_s,v2_deg_s,v3_deg_s,"
+                                           "v4_deg_s,v5_deg_s,a1_deg_s2,a2_deg_s2,a3_deg_s2,a4_deg_s2,a5_deg_s2,"
+                                           "j1_deg_s3,j2_deg_s3,j3_deg_s3,j4_deg_s3,j5_deg_s3"));
         QCOMPARE(lines.size(), 1 + 61); // 0, 0.1, ..., 6.0
-        QCOMPARE(lines.last().split(',').size(), 21);
-        QCOMPARE(lines.last().split(',').first().toDouble(), 6.0);
+        const QList<QByteArray> last = lines.last().split(',');
+        QCOMPARE(last.size(), 23);
+        QCOMPARE(last.at(0), QByteArray("quintic"));
+        QCOMPARE(last.at(1), QByteArray("move"));
+        QCOMPARE(last.at(2).toDouble(), 6.0);
+        QCOMPARE(last.at(7).toDouble(), 0.5); // q5_deg at T
     }
 
     void planFromLimitsTouchesTheBindingLimit()
@@ -164,8 +175,8 @@ private slots:
                                           QStringLiteral("--amax"), QStringLiteral("1000,1000,1000,1000,1000"),
                                           QStringLiteral("--jmax"), QStringLiteral("1e5,1e5,1e5,1e5,1e5"), QStringLiteral("--rate"), QStringLiteral("5")});
         // Velocity binds: T = 2.1875 * 40 / 30 s.
-        QVERIFY(qAbs(plan[QStringLiteral("duration_s")].toDouble() - 2.1875 * 40.0 / 30.0) < 1e-6);
-        QVERIFY(qAbs(at(plan[QStringLiteral("metrics")][QStringLiteral("peak_velocity")], 4) - 30.0) < 1e-6);
+        QVERIFY(qAbs(curveOf(plan)[QStringLiteral("duration_s")].toDouble() - 2.1875 * 40.0 / 30.0) < 1e-6);
+        QVERIFY(qAbs(jointMetrics(plan, 5)[QStringLiteral("peak_velocity_deg_s")].toDouble() - 30.0) < 1e-6);
     }
 
     void coeffsMatchTableFour()
@@ -185,14 +196,14 @@ private slots:
     {
         const QJsonObject compare = runJson(QStringList{QStringLiteral("compare"), QStringLiteral("--profiles"),
                                                         QStringLiteral("parabolic,cubic,septic,nonic")} + kPaperMove);
-        const QJsonArray profiles = compare[QStringLiteral("profiles")].toArray();
-        QCOMPARE(profiles.size(), 4);
-        const QJsonObject cubic5 = profiles[1][QStringLiteral("joints")].toArray().at(4).toObject();
-        QVERIFY(qAbs(cubic5[QStringLiteral("acceleration")][QStringLiteral("start")].toDouble() - 16.9166667) < 1e-6);
-        QVERIFY(qAbs(cubic5[QStringLiteral("acceleration")][QStringLiteral("end")].toDouble() + 16.9166667) < 1e-6);
-        const QJsonObject septic5 = profiles[2][QStringLiteral("joints")].toArray().at(4).toObject();
-        QVERIFY(qAbs(septic5[QStringLiteral("velocity")][QStringLiteral("peak")].toDouble() - 37.0052083) < 1e-6);
-        QVERIFY(qAbs(septic5[QStringLiteral("velocity")][QStringLiteral("peak_t")].toDouble() - 3.0) < 1e-6);
+        QCOMPARE(compare[QStringLiteral("schema")].toString(), QStringLiteral("spoonbot.metrics/1"));
+        QCOMPARE(compare[QStringLiteral("curves")].toArray().size(), 4);
+        const QJsonObject cubic5 = jointMetrics(compare, 5, 1);
+        QVERIFY(qAbs(cubic5[QStringLiteral("start")][QStringLiteral("a_deg_s2")].toDouble() - 16.9166667) < 1e-6);
+        QVERIFY(qAbs(cubic5[QStringLiteral("end")][QStringLiteral("a_deg_s2")].toDouble() + 16.9166667) < 1e-6);
+        const QJsonObject septic5 = jointMetrics(compare, 5, 2);
+        QVERIFY(qAbs(septic5[QStringLiteral("peak_velocity_deg_s")].toDouble() - 37.0052083) < 1e-6);
+        QVERIFY(qAbs(septic5[QStringLiteral("peak_velocity_t_s")].toDouble() - 3.0) < 1e-6);
 
         const Run text = runCli(QStringList{QStringLiteral("compare")} + kPaperMove);
         QCOMPARE(text.exitCode, 0);
@@ -330,7 +341,7 @@ private slots:
         const QJsonObject plan = runJson({QStringLiteral("plan"), QStringLiteral("--from"), QStringLiteral("0,90,0,0,0"),
                                           QStringLiteral("--to"), QStringLiteral("0,200,0,0,0"), QStringLiteral("--duration"),
                                           QStringLiteral("2"), QStringLiteral("--at"), QStringLiteral("2"), QStringLiteral("--no-limits")});
-        QCOMPARE(at(plan[QStringLiteral("samples")].toArray().at(0)[QStringLiteral("q")], 1), 200.0);
+        QCOMPARE(sampleValue(plan, 0, QStringLiteral("q2_deg")), 200.0);
     }
 
     void evenPolynomialSaysWhichEndConditionIsFree_data()
@@ -354,7 +365,8 @@ private slots:
             const Run text = runCli(arguments);
             QCOMPARE(text.exitCode, 0);
             QCOMPARE(text.out.contains("note: " + note.toUtf8() + '\n'), !note.isEmpty());
-            QCOMPARE(runJson(arguments)[QStringLiteral("note")].toString(), note);
+            const QJsonObject json = runJson(arguments);
+            QCOMPARE((command == QLatin1String("plan") ? curveOf(json) : json)[QStringLiteral("note")].toString(), note);
         }
     }
 

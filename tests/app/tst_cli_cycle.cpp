@@ -1,6 +1,7 @@
 // spoonbot-cli cycle and via, run as a process: JSON values and exit codes.
 
 #include "clirun.h"
+#include "common/samplesjson.h"
 #include "common/testmain.h"
 
 #include <QJsonArray>
@@ -10,7 +11,9 @@
 
 namespace {
 
+using spoonbot::test::curveOf;
 using spoonbot::test::runCli;
+using spoonbot::test::sampleValue;
 using Run = spoonbot::test::CliRun;
 
 const QString kExample = QStringLiteral(SPOONBOT_SOURCE_DIR "/resources/poses/example-poses.json");
@@ -27,11 +30,12 @@ private slots:
         const Run r = runCli({"cycle", "--poses", kExample, "--preset", "gentle", "--mode", "smooth", "--rate", "50",
                               "--format", "json"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        const QJsonObject metrics = r.json().value("metrics").toObject();
+        const QJsonObject curve = curveOf(r.json());
+        const QJsonObject metrics = curve.value("metrics").toObject();
         QVERIFY(metrics.value("max_spill_angle_deg").toDouble(99) <= 10.0);
         QVERIFY(metrics.value("max_tilt_deg").toDouble(99) <= 5.0);
-        QVERIFY(metrics.value("max_velocity_jump").toDouble(99) < 1e-6);
-        QVERIFY(metrics.value("max_acceleration_jump").toDouble(99) < 1e-6);
+        QVERIFY(metrics.value("max_velocity_jump_deg_s").toDouble(99) < 1e-6);
+        QVERIFY(metrics.value("max_acceleration_jump_deg_s2").toDouble(99) < 1e-6);
         QVERIFY(metrics.value("violations").toArray().isEmpty());
         const QJsonObject durations = metrics.value("phase_durations_s").toObject();
         QCOMPARE(durations.value("dwell").toDouble(), 2.0);
@@ -39,14 +43,24 @@ private slots:
         double sum = 0.0;
         for (const QJsonValue &d : durations)
             sum += d.toDouble();
-        QVERIFY(std::abs(sum - r.json().value("duration_s").toDouble()) < 1e-9);
+        QVERIFY(std::abs(sum - curve.value("duration_s").toDouble()) < 1e-9);
 
-        const QJsonArray samples = r.json().value("samples").toArray();
+        const QJsonArray samples = curve.value("samples").toArray();
         QVERIFY(samples.size() > 50 * 8);
-        QCOMPARE(samples.first().toObject().value("phase").toString(), QStringLiteral("to_bowl"));
-        QCOMPARE(samples.last().toObject().value("phase").toString(), QStringLiteral("return"));
-        QCOMPARE(samples.first().toObject().value("q").toArray().size(), 5);
+        const QJsonArray phases = metrics.value("phases").toArray();
+        QCOMPARE(phases.first().toObject().value("phase").toString(), QStringLiteral("to_bowl"));
+        QCOMPARE(phases.last().toObject().value("phase").toString(), QStringLiteral("return"));
+        QCOMPARE(samples.first().toArray().size(), 1 + 4 * 5); // t_s, then q, v, a and j of five joints
         QVERIFY(!r.json().contains("hold_at_s"));
+        QCOMPARE(r.json().value("preset").toString(), QStringLiteral("gentle"));
+
+        // CSV names each sample's phase.
+        const Run csv = runCli({"cycle", "--poses", kExample, "--preset", "gentle", "--mode", "smooth", "--rate", "50",
+                                "--format", "csv"});
+        const QList<QByteArray> lines = csv.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 1 + samples.size());
+        QVERIFY(lines.at(1).startsWith("cycle,to_bowl,0,"));
+        QVERIFY(lines.last().startsWith("cycle,return,"));
     }
 
     void viaSmoothPassesTheWaypoints()
@@ -55,15 +69,16 @@ private slots:
                               "0,90,0,0,-90;30,100,-30,10,-60;0,76,-69,-6,0", "--times", "1.5,2.5", "--rate", "100",
                               "--format", "json"});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
-        QCOMPARE(r.json().value("duration_s").toDouble(), 4.0);
-        const QJsonArray samples = r.json().value("samples").toArray();
-        QCOMPARE(samples.size(), 401);
-        const QJsonObject atVia = samples.at(150).toObject();
-        QCOMPARE(atVia.value("t").toDouble(), 1.5);
-        QCOMPARE(atVia.value("phase").toString(), QStringLiteral("segment_2"));
-        QVERIFY(std::abs(atVia.value("q").toArray().at(0).toDouble() - 30.0) < 1e-9);
-        QVERIFY(std::abs(atVia.value("v").toArray().at(2).toDouble()) > 1.0);
-        QVERIFY(r.json().value("metrics").toObject().value("max_velocity_jump").toDouble(99) < 1e-6);
+        const QJsonObject curve = curveOf(r.json());
+        QCOMPARE(curve.value("duration_s").toDouble(), 4.0);
+        QCOMPARE(curve.value("samples").toArray().size(), 401);
+        QCOMPARE(sampleValue(r.json(), 150, "t_s"), 1.5);
+        const QJsonArray phases = curve.value("metrics").toObject().value("phases").toArray();
+        QCOMPARE(phases.at(1).toObject().value("phase").toString(), QStringLiteral("segment_2"));
+        QCOMPARE(phases.at(1).toObject().value("start_s").toDouble(), 1.5);
+        QVERIFY(std::abs(sampleValue(r.json(), 150, "q1_deg") - 30.0) < 1e-9);
+        QVERIFY(std::abs(sampleValue(r.json(), 150, "v3_deg_s")) > 1.0);
+        QVERIFY(curve.value("metrics").toObject().value("max_velocity_jump_deg_s").toDouble(99) < 1e-6);
     }
 
     void badInputExitsTwoWithTheReason_data()

@@ -18,6 +18,10 @@ endforeach()
 
 # engineering screen (UI-2)
 spoonbot_add_qtest(NAME tst_engineering SOURCES tst_engineering.cpp LIBS spoonbot::ui Qt6::Svg LABELS ui)
+# the exports of the screen and of spoonbot-cli: one schema, the same numbers
+spoonbot_add_qtest(NAME tst_exportroundtrip SOURCES tst_exportroundtrip.cpp LIBS spoonbot::ui LABELS ui cli)
+target_compile_definitions(tst_exportroundtrip PRIVATE SPOONBOT_CLI_PATH="$<TARGET_FILE:spoonbot-cli>")
+add_dependencies(tst_exportroundtrip spoonbot-cli)
 if(SPOONBOT_BUILD_BENCHMARKS)
     spoonbot_add_qtest(NAME tst_bench_engineering SOURCES ../bench/tst_bench_engineering.cpp LIBS spoonbot::ui LABELS bench)
 endif()

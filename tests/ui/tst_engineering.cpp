@@ -6,12 +6,16 @@
 #include "compare/comparisonmodel.h"
 #include "engineering/curvecharts.h"
 #include "engineering/engineeringscreen.h"
+#include "engineering/exportname.h"
 #include "engineering/measuredview.h"
 #include "engineering/metricstable.h"
 #include "robot/robotconfig.h"
 
 #include <QCheckBox>
+#include <QDate>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -23,6 +27,7 @@
 #include <QStandardPaths>
 #include <QSvgRenderer>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest/QtTest>
 
 // The signal argument is copied into QSignalSpy's QVariant list.
@@ -178,12 +183,12 @@ private slots:
         QVERIFY(csv.open(QIODevice::ReadOnly));
         const QList<QByteArray> lines = csv.readAll().trimmed().split('\n');
         QCOMPARE(lines.size(), 1 + 4 * ComparisonPlanner::kChartSamples);
-        QCOMPARE(lines[0].split(',').size(), 2 + 4 * kJointCount);
-        QVERIFY(lines[0].startsWith("curve,t_s,q1_deg"));
+        QCOMPARE(lines[0].split(',').size(), 3 + 4 * kJointCount);
+        QVERIFY(lines[0].startsWith("curve,phase,t_s,q1_deg"));
         const QList<QByteArray> last = lines.back().split(',');
         QCOMPARE(last[0], QByteArray("nonic"));
-        QCOMPARE(last[1].toDouble(), 6.0);
-        QCOMPARE(last[2 + 4].toDouble(), 0.5); // q5 at T
+        QCOMPARE(last[2].toDouble(), 6.0);
+        QCOMPARE(last[3 + 4].toDouble(), 0.5); // q5 at T
 
         const QString jsonPath = dir.filePath("curves.json");
         QVERIFY(screen.exportJson(jsonPath).ok());
@@ -192,25 +197,105 @@ private slots:
         QJsonParseError error;
         const QJsonDocument doc = QJsonDocument::fromJson(json.readAll(), &error);
         QCOMPARE(error.error, QJsonParseError::NoError);
+        QCOMPARE(doc.object()["schema"].toString(), QString("spoonbot.samples/1"));
         const QJsonArray curves = doc.object()["curves"].toArray();
         QCOMPARE(curves.size(), 4);
         const QJsonObject septic = curves[2].toObject();
         QCOMPARE(septic["label"].toString(), QString("septic"));
         const double peak = septic["metrics"]["joints"][4]["peak_velocity_deg_s"].toDouble();
         QVERIFY(std::abs(peak - 37.0) < 0.05);
-        QCOMPARE(septic["samples"]["t_s"].toArray().size(), ComparisonPlanner::kChartSamples);
+        QCOMPARE(septic["samples"].toArray().size(), ComparisonPlanner::kChartSamples);
+        // The parabolic's acceleration steps at its end: unbounded, so null.
+        QVERIFY(curves[0]["metrics"]["joints"][4]["peak_acceleration_deg_s2"].isNull());
+
+    }
+
+    void chartPicturesAreTwiceTheScreenWithoutTheReadout()
+    {
+        QTemporaryDir dir;
+        EngineeringScreen screen(defaultRobotModel());
+        screen.resize(1200, 800);
+        screen.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&screen));
+        const QSize onScreen = screen.charts().size();
+        QVERIFY(onScreen.width() > 300 && onScreen.height() > 200);
 
         const QString pngPath = dir.filePath("charts.png");
-        QVERIFY(screen.exportChartsPng(pngPath).ok());
+        QVERIFY(screen.exportCharts(pngPath).ok());
         const QImage png(pngPath);
-        QVERIFY(!png.isNull());
-        QVERIFY(png.width() > 300 && png.height() > 200);
+        QCOMPARE(png.size(), onScreen * EngineeringScreen::kChartPictureScale);
 
         const QString svgPath = dir.filePath("charts.svg");
-        QVERIFY(screen.exportChartsSvg(svgPath).ok());
+        QVERIFY(screen.exportCharts(svgPath).ok());
         QSvgRenderer svg(svgPath);
         QVERIFY(svg.isValid());
-        QVERIFY(svg.defaultSize().width() > 300);
+        QCOMPARE(svg.viewBox().size(), onScreen);
+        QFile file(svgPath);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(file.readAll());
+        QVERIFY(text.contains("time t [s]"));
+        QVERIFY(text.contains(QString::fromUtf8("v [°/s]")));
+        QVERIFY2(!text.contains(screen.charts().hoverText()), "the hover read-out is in the picture");
+
+        QVERIFY(!screen.exportCharts(dir.filePath("charts.bmp")).ok()); // PNG or SVG only
+    }
+
+    void exportNameProposal_data()
+    {
+        QTest::addColumn<QStringList>("labels");
+        QTest::addColumn<QString>("suffix");
+        QTest::addColumn<QString>("name");
+        QTest::newRow("one profile") << QStringList{"septic"} << "csv" << "septic-2026-12-18.csv";
+        QTest::newRow("Table VII") << QStringList{"parabolic", "cubic", "septic", "nonic"} << "png"
+                                   << "parabolic+cubic+septic+nonic-2026-12-18.png";
+        QTest::newRow("via path") << QStringList{"poly:11 (stop)", "smooth (min-jerk)"} << "json"
+                                  << "poly-11-stop+smooth-min-jerk-2026-12-18.json";
+        QTest::newRow("nothing planned") << QStringList{} << "svg" << "curves-2026-12-18.svg";
+    }
+    void exportNameProposal()
+    {
+        QFETCH(QStringList, labels);
+        QFETCH(QString, suffix);
+        QFETCH(QString, name);
+        std::vector<ComparisonCurve> curves(std::size_t(labels.size()));
+        for (int i = 0; i < labels.size(); ++i)
+            curves[std::size_t(i)].label = labels[i];
+        QCOMPARE(proposedExportName(curves, suffix, QDate(2026, 12, 18)), name);
+    }
+
+    void exportSuffix_data()
+    {
+        QTest::addColumn<QString>("typed");
+        QTest::addColumn<QString>("written");
+        QTest::newRow("none") << "/tmp/run" << "/tmp/run.csv";
+        QTest::newRow("already") << "/tmp/run.csv" << "/tmp/run.csv";
+        QTest::newRow("upper case") << "/tmp/run.CSV" << "/tmp/run.CSV";
+        QTest::newRow("another") << "/tmp/run.txt" << "/tmp/run.txt.csv";
+    }
+    void exportSuffix()
+    {
+        QFETCH(QString, typed);
+        QFETCH(QString, written);
+        QCOMPARE(withSuffix(typed, "csv"), written);
+    }
+
+    void exportDialogProposesANameAndAddsTheSuffix()
+    {
+        QTemporaryDir dir;
+        EngineeringScreen screen(defaultRobotModel());
+        QString proposed;
+        QTimer::singleShot(0, &screen, [&] {
+            auto *dialog = qobject_cast<QFileDialog *>(QApplication::activeModalWidget());
+            QVERIFY(dialog);
+            proposed = dialog->selectedFiles().value(0);
+            dialog->selectFile(dir.filePath("mine")); // typed without a suffix
+            QMetaObject::invokeMethod(dialog, "accept"); // as pressing Save
+        });
+        childNamed<QPushButton>(screen, QString::fromUtf8("Export CSV…"))->click();
+        QCOMPARE(QFileInfo(proposed).fileName(),
+                 "parabolic+cubic+septic+nonic-" + QDate::currentDate().toString(Qt::ISODate) + ".csv");
+        QVERIFY(QFile::exists(dir.filePath("mine.csv")));
+        QVERIFY2(screen.statusText().contains("mine.csv"), qPrintable(screen.statusText()));
     }
 
     void exportToAMissingDirectoryNamesThePath()

@@ -1,10 +1,13 @@
 #include "engineering/chartexport.h"
 
+#include "engineering/curvecharts.h"
+
+#include <QCoreApplication>
 #include <QFile>
+#include <QFileInfo>
+#include <QImage>
 #include <QPainter>
-#include <QPixmap>
 #include <QSvgGenerator>
-#include <QWidget>
 
 namespace spoonbot {
 namespace {
@@ -14,16 +17,18 @@ Error cannotWrite(const QString &path, const QString &what)
     return Error{ErrorCode::Io, (path + QStringLiteral(": cannot write the ") + what).toStdString()};
 }
 
-} // namespace
-
-Status saveWidgetPng(QWidget &widget, const QString &path)
+Status savePng(QWidget &widget, const QString &path, const PlotSize &size)
 {
-    if (!widget.grab().save(path, "PNG"))
+    QImage image(size.pixels, QImage::Format_ARGB32_Premultiplied);
+    image.setDevicePixelRatio(size.scale);
+    image.fill(Qt::white);
+    widget.render(&image);
+    if (!image.save(path, "PNG"))
         return cannotWrite(path, QStringLiteral("PNG image"));
     return Done{};
 }
 
-Status saveWidgetSvg(QWidget &widget, const QString &path, const QString &title)
+Status saveSvg(QWidget &widget, const QString &path, const QString &title)
 {
     QSvgGenerator svg;
     svg.setFileName(path);
@@ -40,6 +45,37 @@ Status saveWidgetSvg(QWidget &widget, const QString &path, const QString &title)
     if (!QFile::exists(path) || QFile(path).size() == 0)
         return cannotWrite(path, QStringLiteral("SVG drawing"));
     return Done{};
+}
+
+} // namespace
+
+Status plotCurves(const std::vector<ComparisonCurve> &curves, const JointMask &shown, const QString &path,
+                  const PlotSize &size, const QString &title)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix != QLatin1String("png") && suffix != QLatin1String("svg")) {
+        return Error{ErrorCode::InvalidArgument,
+                     (path + QStringLiteral(": a plot is .png or .svg, not '.%1'").arg(suffix)).toStdString()};
+    }
+    const QSize logical = (QSizeF(size.pixels) / size.scale).toSize();
+    if (size.pixels.isEmpty() || logical.isEmpty()) {
+        return Error{ErrorCode::InvalidArgument,
+                     QStringLiteral("a plot of %1x%2 px at scale %3 has no size")
+                         .arg(size.pixels.width())
+                         .arg(size.pixels.height())
+                         .arg(size.scale)
+                         .toStdString()};
+    }
+    CurveCharts charts;
+    charts.setReadoutVisible(false);
+    charts.setAttribute(Qt::WA_DontShowOnScreen);
+    charts.resize(logical);
+    charts.setCurves(curves, shown);
+    charts.show();
+    // The charts lay themselves out in posted events: let them, then draw.
+    QCoreApplication::sendPostedEvents();
+    QCoreApplication::processEvents();
+    return suffix == QLatin1String("png") ? savePng(charts, path, size) : saveSvg(charts, path, title);
 }
 
 } // namespace spoonbot

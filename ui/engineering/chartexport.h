@@ -1,17 +1,28 @@
 #pragma once
-// Pictures of the charts for reports: PNG (pixels) and SVG (vectors, QSvgGenerator).
+// Pictures of the engineering screen's charts for reports and the README, drawn by the
+// screen's own CurveCharts without its hover read-out: PNG at a chosen size and scale, or
+// SVG (vectors). spoonbot-cli --plot and the screen's Export PNG…/SVG… both call this.
 
 #include "common/error.h"
+#include "compare/comparisoncurve.h"
 
+#include <QSize>
 #include <QString>
 
-class QWidget;
+#include <vector>
 
 namespace spoonbot {
 
-//! Renders `widget` into a PNG file; Io naming the path if it cannot be written.
-Status saveWidgetPng(QWidget &widget, const QString &path);
-//! Renders `widget` into an SVG file titled `title`; Io naming the path on failure.
-Status saveWidgetSvg(QWidget &widget, const QString &path, const QString &title);
+struct PlotSize
+{
+    QSize pixels{1600, 1000}; //!< [px] of the PNG; the SVG's size is pixels / scale
+    double scale = 2.0;       //!< device pixel ratio: 2 draws text and lines twice as large as 1
+};
+
+//! Renders `curves` (the joints flagged in `shown`) into `path`, PNG or SVG by its suffix.
+//! InvalidArgument for another suffix or a size below 1 px, Io naming the path if it cannot
+//! be written.
+Status plotCurves(const std::vector<ComparisonCurve> &curves, const JointMask &shown, const QString &path,
+                  const PlotSize &size, const QString &title);
 
 } // namespace spoonbot

@@ -166,4 +166,9 @@ QString CurveCharts::hoverText() const
     return m_hover->text();
 }
 
+void CurveCharts::setReadoutVisible(bool visible)
+{
+    m_hover->setVisible(visible);
+}
+
 } // namespace spoonbot

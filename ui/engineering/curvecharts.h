@@ -32,6 +32,8 @@ public:
     QChartView *view(CurveQuantity quantity) const { return m_views[static_cast<std::size_t>(quantity)]; }
     //! What the pointer last hovered: "septic J5: t = 3.00 s, v = 37.00 deg/s".
     QString hoverText() const;
+    //! Shows or hides the hover read-out line (a picture of the charts has none).
+    void setReadoutVisible(bool visible);
 
 private:
     struct Chart

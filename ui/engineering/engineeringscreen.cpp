@@ -1,15 +1,18 @@
 #include "engineering/engineeringscreen.h"
 
 #include "compare/comparisonmodel.h"
-#include "compare/curveexport.h"
 #include "engineering/chartexport.h"
 #include "engineering/compareinputspanel.h"
 #include "engineering/curvecharts.h"
+#include "engineering/exportname.h"
 #include "engineering/measuredview.h"
 #include "engineering/metricstable.h"
+#include "export/samplesexport.h"
 
 #include <QComboBox>
+#include <QDate>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -96,18 +99,20 @@ QWidget *EngineeringScreen::buildActions()
     {
         QString text;
         QString filter;
+        QString suffix;
         std::function<Status(const QString &)> write;
     } exports[] = {
-        {tr("Export CSV…"), tr("CSV samples (*.csv)"), [this](const QString &p) { return exportCsv(p); }},
-        {tr("Export JSON…"), tr("JSON samples and metrics (*.json)"), [this](const QString &p) { return exportJson(p); }},
-        {tr("Export PNG…"), tr("PNG image (*.png)"), [this](const QString &p) { return exportChartsPng(p); }},
-        {tr("Export SVG…"), tr("SVG drawing (*.svg)"), [this](const QString &p) { return exportChartsSvg(p); }},
+        {tr("Export CSV…"), tr("CSV samples (*.csv)"), QStringLiteral("csv"), [this](const QString &p) { return exportCsv(p); }},
+        {tr("Export JSON…"), tr("JSON samples and metrics (*.json)"), QStringLiteral("json"),
+         [this](const QString &p) { return exportJson(p); }},
+        {tr("Export PNG…"), tr("PNG image (*.png)"), QStringLiteral("png"), [this](const QString &p) { return exportCharts(p); }},
+        {tr("Export SVG…"), tr("SVG drawing (*.svg)"), QStringLiteral("svg"), [this](const QString &p) { return exportCharts(p); }},
     };
     for (const auto &e : exports) {
         auto *button = new QPushButton(e.text, bar);
         button->setAccessibleName(e.text);
         row->addWidget(button);
-        connect(button, &QPushButton::clicked, this, [this, e] { exportWithDialog(e.filter, e.write); });
+        connect(button, &QPushButton::clicked, this, [this, e] { exportWithDialog(e.filter, e.suffix, e.write); });
     }
     row->addStretch(1);
     // The status has a line of its own and wraps: a long message must not widen the screen.
@@ -218,29 +223,34 @@ void EngineeringScreen::showAtStart()
 
 Status EngineeringScreen::exportCsv(const QString &path) const
 {
-    return saveCurvesCsv(m_comparison->curves(), path);
+    return saveSamplesCsv(m_comparison->curves(), path);
 }
 
 Status EngineeringScreen::exportJson(const QString &path) const
 {
-    return saveCurvesJson(m_comparison->curves(), path);
+    return saveSamplesJson(m_comparison->curves(), path);
 }
 
-Status EngineeringScreen::exportChartsPng(const QString &path)
+Status EngineeringScreen::exportCharts(const QString &path)
 {
-    return saveWidgetPng(*m_charts, path);
+    // The charts as laid out on screen, at twice the pixels: sharp in a report.
+    const PlotSize size{m_charts->size() * kChartPictureScale, double(kChartPictureScale)};
+    return plotCurves(m_comparison->curves(), m_inputs->shownJoints(), path, size, tr("spoonbot profile comparison"));
 }
 
-Status EngineeringScreen::exportChartsSvg(const QString &path)
+void EngineeringScreen::exportWithDialog(const QString &filter, const QString &suffix,
+                                         const std::function<Status(const QString &)> &write)
 {
-    return saveWidgetSvg(*m_charts, path, tr("spoonbot profile comparison"));
-}
-
-void EngineeringScreen::exportWithDialog(const QString &filter, const std::function<Status(const QString &)> &write)
-{
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export"), QString(), filter);
-    if (!path.isEmpty())
-        report(write(path), tr("Wrote %1.").arg(path));
+    QFileDialog dialog(this, tr("Export"), m_exportDir, filter);
+    dialog.setAcceptMode(QFileDialog::AcceptSave);
+    dialog.setDefaultSuffix(suffix);
+    dialog.selectFile(proposedExportName(m_comparison->curves(), suffix, QDate::currentDate()));
+    if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty())
+        return;
+    // A native dialog may not add the suffix itself.
+    const QString path = withSuffix(dialog.selectedFiles().first(), suffix);
+    m_exportDir = QFileInfo(path).absolutePath();
+    report(write(path), tr("Wrote %1.").arg(path));
 }
 
 void EngineeringScreen::report(const Status &status, const QString &done)

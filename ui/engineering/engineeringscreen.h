@@ -47,12 +47,14 @@ public:
     //! The line that says what the screen did last (planned, ran, refused, exported).
     QString statusText() const;
 
-    //! The charted samples of every curve as CSV / JSON (curveexport.h); Io on failure.
+    //! The charted samples of every curve as spoonbot.samples/1 CSV / JSON; Io on failure.
     Status exportCsv(const QString &path) const;
     Status exportJson(const QString &path) const;
-    //! The four charts as one picture.
-    Status exportChartsPng(const QString &path);
-    Status exportChartsSvg(const QString &path);
+    //! The four charts as one picture, PNG or SVG by the path's suffix: as on screen without
+    //! the hover read-out, the PNG at kChartPictureScale times the screen's pixels.
+    Status exportCharts(const QString &path);
+
+    static constexpr int kChartPictureScale = 2; //!< device pixel ratio of exported pictures
 
 public slots:
     //! Poses of the active user profile (name → joint angles [deg]) offered as start, goal and via.
@@ -81,7 +83,8 @@ private:
     void requestExecution();
     //! The plan of the curve chosen to run, if it planned.
     const JointPlan *chosenPlan() const;
-    void exportWithDialog(const QString &filter, const std::function<Status(const QString &)> &write);
+    //! Asks for a file, proposing "<profiles>-<date>.<suffix>", and writes it with `write`.
+    void exportWithDialog(const QString &filter, const QString &suffix, const std::function<Status(const QString &)> &write);
     void report(const Status &status, const QString &done);
 
     ComparisonModel *m_comparison = nullptr;
@@ -95,6 +98,7 @@ private:
     QPushButton *m_moveToStart = nullptr;
     QLabel *m_status = nullptr;
     std::optional<JointPlan> m_executedPlan; //!< what the last executeRequested() carried
+    QString m_exportDir;                     //!< where the last export went; the dialog opens there
 };
 
 } // namespace spoonbot

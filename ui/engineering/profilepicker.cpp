@@ -21,7 +21,7 @@ const Named kNamed[] = {{"parabolic", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker
                         {"quintic", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "quintic")},
                         {"septic", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "septic")},
                         {"nonic", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "nonic")},
-                        {"lspb", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "LSPB")},
+                        {"trapezoidal", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "trapezoidal (LSPB)")},
                         {"cycloidal", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "cycloidal")},
                         {"scurve", QT_TRANSLATE_NOOP("spoonbot::ProfilePicker", "S-curve")}};
 

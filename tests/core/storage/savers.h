@@ -5,7 +5,7 @@
 // application does (which also removes the temps that a killed save left).
 
 #include "../session/sessionposes.h"
-#include "compare/curveexport.h"
+#include "export/samplesexport.h"
 #include "cycle/posesfile.h"
 #include "robot/robotconfig.h"
 #include "session/profilejson.h"
@@ -88,9 +88,9 @@ inline const std::vector<Saver> &savers()
          [](const QString &dir) { return ok(loadRobotModel(in(dir, "robot.json")).ok()); }},
         // An export is never read back: its next save is its next open.
         {QStringLiteral("curves"), QStringLiteral("curves.csv"),
-         [](const QString &dir, int v) { return saveCurvesCsv(curvesVariant(v), in(dir, "curves.csv")); },
-         [](int v) { return curvesToCsv(curvesVariant(v)); },
-         [](const QString &dir) { return saveCurvesCsv(curvesVariant(0), in(dir, "curves.csv")); }},
+         [](const QString &dir, int v) { return saveSamplesCsv(curvesVariant(v), in(dir, "curves.csv")); },
+         [](int v) { return samplesToCsv(curvesVariant(v)); },
+         [](const QString &dir) { return saveSamplesCsv(curvesVariant(0), in(dir, "curves.csv")); }},
     };
     return table;
 }

@@ -26,7 +26,9 @@ private slots:
         QTest::newRow("poly:4") << "poly:4" << poly << 4 << "poly:4";
         QTest::newRow("poly:15") << "poly:15" << poly << 15 << "poly:15";
         QTest::newRow("poly:7 prints septic") << "poly:7" << poly << 7 << "septic";
-        QTest::newRow("lspb") << "lspb" << static_cast<int>(ProfileKind::Lspb) << 0 << "lspb";
+        // People say trapezoidal (the velocity's shape); lspb stays accepted.
+        QTest::newRow("trapezoidal") << "trapezoidal" << static_cast<int>(ProfileKind::Lspb) << 0 << "trapezoidal";
+        QTest::newRow("lspb") << "lspb" << static_cast<int>(ProfileKind::Lspb) << 0 << "trapezoidal";
         QTest::newRow("cycloidal") << "cycloidal" << static_cast<int>(ProfileKind::Cycloidal) << 0 << "cycloidal";
         QTest::newRow("scurve") << "scurve" << static_cast<int>(ProfileKind::SCurve) << 0 << "scurve";
     }

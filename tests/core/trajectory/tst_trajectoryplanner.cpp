@@ -70,7 +70,7 @@ const std::vector<BadInput> &badInputs()
         {"septic with jf ok, snap not", [](TrajectoryInput &in) { in.profile = *parseProfile("septic"); in.boundary.jf[0] = 1.0; in.boundary.s0[0] = 1.0; },
          ErrorCode::Infeasible, 0, "septic (order 7) cannot meet the start snap (s0) of joint 1"},
         {"lspb with v0", [](TrajectoryInput &in) { in.profile = *parseProfile("lspb"); in.boundary.v0[2] = 1.0; },
-         ErrorCode::Infeasible, 2, "lspb is rest-to-rest only; start velocity (v0) of joint 3 is 1 deg/s"},
+         ErrorCode::Infeasible, 2, "trapezoidal is rest-to-rest only; start velocity (v0) of joint 3 is 1 deg/s"},
         {"scurve with af", [](TrajectoryInput &in) { in.profile = *parseProfile("scurve"); in.boundary.af[2] = 1.0; },
          ErrorCode::Infeasible, 2, "scurve is rest-to-rest only; end acceleration (af) of joint 3"},
     };
@@ -244,7 +244,7 @@ private slots:
     {
         const Result<std::vector<double>> c = planTrajectory(paperInput(*parseProfile("lspb")))->coefficients(0);
         QVERIFY(!c.ok());
-        QVERIFY(c.error().message.find("lspb has no polynomial coefficients") != std::string::npos);
+        QVERIFY(c.error().message.find("trapezoidal has no polynomial coefficients") != std::string::npos);
         QVERIFY(!planTrajectory(paperInput(*parseProfile("cubic")))->coefficients(5).ok());
     }
 };
