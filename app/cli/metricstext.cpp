@@ -20,7 +20,7 @@ QString cell(double value, int decimals = 3)
 
 void printMetricsText(QTextStream &out, const std::vector<ComparisonCurve> &curves, const JointMask &joints)
 {
-    QStringList header{QStringLiteral("profile").leftJustified(kLabelWidth), QStringLiteral("joint"),
+    QStringList header{QStringLiteral("curve").leftJustified(kLabelWidth), QStringLiteral("joint"),
                        QStringLiteral("T [s]").rightJustified(7)};
     for (const char *name : {"v(0)", "v(T/2)", "v(T)", "peak |v|", "a(0)", "a(T/2)", "a(T)", "peak |a|", "peak |j|"})
         header << QString::fromLatin1(name).rightJustified(kNumberWidth);

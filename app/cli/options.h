@@ -3,6 +3,7 @@
 
 #include "common/error.h"
 #include "common/types.h"
+#include "compare/comparisoncurve.h"
 #include "export/exportschema.h"
 #include "protocol/protocol.h"
 #include "robot/robotmodel.h"

@@ -33,8 +33,8 @@ void printText(const ComparisonCurve &curve, const QJsonObject &context)
     out << "max spill angle " << QString::number(m.maxSpillAngleDeg, 'f', 2) << " deg, max tilt "
         << QString::number(m.maxTiltDeg, 'f', 2) << " deg, max tip speed " << QString::number(m.maxTipSpeedMmS, 'f', 1)
         << " mm/s, max tip acceleration " << QString::number(m.maxTipAccelMmS2, 'f', 1) << " mm/s^2\n";
-    out << "largest step at a join: velocity " << QString::number(m.maxVelocityJumpDegS, 'g', 3) << " deg/s, acceleration "
-        << QString::number(m.maxAccelJumpDegS2, 'g', 3) << " deg/s^2\n";
+    out << "largest step at a join: velocity " << QString::number(m.maxVelocityJumpDegS, 'f', 3) << " deg/s, acceleration "
+        << QString::number(m.maxAccelJumpDegS2, 'f', 3) << " deg/s^2\n";
     printMetricsText(out, {curve}, kAllJoints);
 }
 

@@ -1,5 +1,7 @@
 #include "export/exportschema.h"
 
+#include "common/types.h"
+
 #include <QLocale>
 
 #include <cmath>

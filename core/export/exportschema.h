@@ -2,8 +2,6 @@
 // The names and units of spoonbot's export schema, documented in docs/export-schema.md.
 // Versioned: a reader that knows spoonbot.samples/1 can read every file that says so.
 
-#include "compare/comparisoncurve.h"
-
 #include <QByteArray>
 #include <QJsonObject>
 #include <QJsonValue>
