@@ -134,6 +134,30 @@ private slots:
         QVERIFY(test::jointMetrics(compare.json(), 5, 0)["peak_acceleration_deg_s2"].isNull());
     }
 
+    void cliCompareCsvHasTheGuiPeaks()
+    {
+        const test::CliRun csv = runCli(QStringList{"compare", "--profiles", "parabolic,cubic,septic,nonic", "--joints", "5",
+                                                    "--format", "csv"}
+                                        + tableVIIMove());
+        QVERIFY2(csv.exitCode == 0, qPrintable(csv.err));
+        const QList<QByteArray> lines = csv.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 1 + 4);
+        const QList<QByteArray> header = lines.first().split(',');
+        const auto cell = [&](int row, const char *column) { return lines.at(row + 1).split(',').at(header.indexOf(column)); };
+        // An empty cell where the GUI's JSON has null, else the same double.
+        const auto same = [](const QByteArray &text, const QJsonValue &value) {
+            return value.isNull() ? text.isEmpty() : !text.isEmpty() && text.toDouble() == value.toDouble();
+        };
+        for (int curve = 0; curve < 4; ++curve) {
+            const QJsonObject gui = test::jointMetrics(m_guiJson, 5, curve);
+            QCOMPARE(cell(curve, "curve"), m_guiJson["curves"][curve]["label"].toString().toUtf8());
+            for (const char *key : {"peak_velocity_deg_s", "peak_acceleration_deg_s2", "peak_jerk_deg_s3"})
+                QVERIFY2(same(cell(curve, key), gui[key]), key);
+            QVERIFY(same(cell(curve, "v_end_deg_s"), gui["end"]["v_deg_s"]));
+            QVERIFY(same(cell(curve, "a_start_deg_s2"), gui["start"]["a_deg_s2"]));
+        }
+    }
+
 private:
     QTemporaryDir m_dir;
     QByteArray m_guiCsv;
