@@ -3,6 +3,7 @@ add_library(spoonbot_common STATIC
     goldensection.h
     gravity.h
     numberformat.cpp numberformat.h
+    quantity.cpp quantity.h
     peak.h
     types.h
 )

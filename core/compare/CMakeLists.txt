@@ -2,7 +2,7 @@
 # measured telemetry with the plan (export/ writes them out). Qt Core only; the math is in
 # trajectory/ and cycle/.
 add_library(spoonbot_compare STATIC
-    comparisoncurve.cpp comparisoncurve.h
+    comparisoncurve.h
     comparisoninput.cpp comparisoninput.h
     comparisonmodel.cpp comparisonmodel.h
     comparisonplanner.cpp comparisonplanner.h

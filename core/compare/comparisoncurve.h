@@ -3,6 +3,7 @@
 // samples ready for QLineSeries::replace().
 
 #include "common/error.h"
+#include "common/quantity.h"
 #include "cycle/jointplan.h"
 #include "cycle/planmetrics.h"
 #include "trajectory/metrics.h"
@@ -22,9 +23,6 @@ namespace spoonbot {
 using JointMask = std::array<bool, kJointCount>;
 inline constexpr JointMask kAllJoints{true, true, true, true, true};
 
-//! The four charted quantities, in chart order.
-enum class CurveQuantity { Position = 0, Velocity, Acceleration, Jerk };
-inline constexpr int kCurveQuantityCount = 4;
 
 struct CurveJointMetrics
 {
@@ -60,14 +58,9 @@ struct ComparisonCurve
     CurveMetrics metrics;
     //! [quantity][joint] → (t [s], value [deg, deg/s, deg/s^2, deg/s^3]): the chart's samples,
     //! or the instants a command-line user asked for (resampleCurve).
-    std::array<std::array<QList<QPointF>, kJointCount>, kCurveQuantityCount> series;
+    std::array<std::array<QList<QPointF>, kJointCount>, kQuantityCount> series;
 
     bool ok() const { return !error.has_value(); }
 };
-
-//! "deg", "deg/s", ... for axis titles and table headers.
-const char *unitOf(CurveQuantity quantity);
-//! "position", "velocity", "acceleration", "jerk"
-const char *curveQuantityName(CurveQuantity quantity);
 
 } // namespace spoonbot

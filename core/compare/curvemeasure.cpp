@@ -44,11 +44,11 @@ void markUnbounded(CurveMetrics &metrics)
         if (!v.unbounded)
             continue;
         CurveJointMetrics &joint = metrics.joints[static_cast<std::size_t>(v.joint)];
-        if (v.quantity == LimitQuantity::Velocity)
+        if (v.quantity == Quantity::Velocity)
             joint.peakVelocityDegS = kInf;
-        if (v.quantity == LimitQuantity::Acceleration)
+        if (v.quantity == Quantity::Acceleration)
             joint.peakAccelDegS2 = kInf;
-        if (v.quantity == LimitQuantity::Jerk)
+        if (v.quantity == Quantity::Jerk)
             joint.peakJerkDegS3 = kInf;
     }
 }

@@ -51,9 +51,9 @@ void appendViolations(const PlanSegment &segment, const MotionPeaks &peaks,
         const JointLimits &l = limits[u];
         const double t0 = segment.startS;
         if (above(peaks.highest[u].value, l.maxDeg))
-            out.push_back({joint, LimitQuantity::Position, peaks.highest[u].value, l.maxDeg, t0 + peaks.highest[u].tS, false});
+            out.push_back({joint, Quantity::Position, peaks.highest[u].value, l.maxDeg, t0 + peaks.highest[u].tS, false});
         if (above(-peaks.lowest[u].value, -l.minDeg))
-            out.push_back({joint, LimitQuantity::Position, peaks.lowest[u].value, l.minDeg, t0 + peaks.lowest[u].tS, false});
+            out.push_back({joint, Quantity::Position, peaks.lowest[u].value, l.minDeg, t0 + peaks.lowest[u].tS, false});
         const std::array<std::pair<const Peak *, double>, 3> checks{
             {{&peaks.velocity[u], l.maxVelocityDegS},
              {&peaks.acceleration[u], l.maxAccelDegS2},
@@ -61,7 +61,7 @@ void appendViolations(const PlanSegment &segment, const MotionPeaks &peaks,
         for (int m = 1; m <= rates; ++m) {
             const auto &[peak, limit] = checks[static_cast<std::size_t>(m - 1)];
             if (above(peak->value, limit))
-                out.push_back({joint, static_cast<LimitQuantity>(m), peak->value, limit, t0 + peak->tS, false});
+                out.push_back({joint, static_cast<Quantity>(m), peak->value, limit, t0 + peak->tS, false});
         }
     }
 }

@@ -181,7 +181,7 @@ Result<JointPlan> planVia(const ViaInput &input)
     if (violations.empty())
         return plan;
     const LimitViolation &first = violations.front();
-    if (first.quantity != LimitQuantity::Position)
+    if (first.quantity != Quantity::Position)
         return limitError(*plan, first, "give longer segment times or leave them to the limits");
     return limitError(*plan, first, "the path overshoots between waypoints; move the waypoints, even out the segment "
                                     "times or use stop mode");

@@ -15,7 +15,7 @@ template <typename Cell>
 void forEachCell(const ComparisonCurve &curve, qsizetype i, const Cell &cell)
 {
     cell(curve.series[0][0][i].x());
-    for (int k = 0; k < kCurveQuantityCount; ++k)
+    for (int k = 0; k < kQuantityCount; ++k)
         for (int j = 0; j < kJointCount; ++j)
             cell(curve.series[k][j][i].y());
 }

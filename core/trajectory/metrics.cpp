@@ -151,7 +151,7 @@ void addRateViolations(const Trajectory &tr, int joint, const JointMetrics &jm, 
     const int endStep = firstStep(jm.end, in, joint, false);
     const std::array<const Peak *, 3> peaks{{&jm.velocity, &jm.acceleration, &jm.jerk}};
     for (int m = 1; m <= 3; ++m) {
-        const auto quantity = static_cast<LimitQuantity>(m);
+        const auto quantity = static_cast<Quantity>(m);
         const double limit = limitOf(limits, m);
         if (m > startStep || m > endStep) {
             const double tS = m > startStep ? 0.0 : tr.durationS();
@@ -164,28 +164,6 @@ void addRateViolations(const Trajectory &tr, int joint, const JointMetrics &jm, 
 }
 
 } // namespace
-
-const char *quantityName(LimitQuantity quantity)
-{
-    switch (quantity) {
-    case LimitQuantity::Position: return "position";
-    case LimitQuantity::Velocity: return "velocity";
-    case LimitQuantity::Acceleration: return "acceleration";
-    case LimitQuantity::Jerk: return "jerk";
-    }
-    return "unknown";
-}
-
-const char *unitOf(LimitQuantity quantity)
-{
-    switch (quantity) {
-    case LimitQuantity::Position: return "deg";
-    case LimitQuantity::Velocity: return "deg/s";
-    case LimitQuantity::Acceleration: return "deg/s^2";
-    case LimitQuantity::Jerk: return "deg/s^3";
-    }
-    return "";
-}
 
 std::string LimitViolation::toString() const
 {
@@ -227,11 +205,11 @@ JointMetrics computeJointMetrics(const Trajectory &tr, int joint, std::vector<Li
 
     const JointLimits &limits = tr.input().limits[static_cast<std::size_t>(joint)];
     if (jm.highestPosition.value > limits.maxDeg + kLimitSlack) {
-        violations->push_back(LimitViolation{joint, LimitQuantity::Position, jm.highestPosition.value, limits.maxDeg,
+        violations->push_back(LimitViolation{joint, Quantity::Position, jm.highestPosition.value, limits.maxDeg,
                                              jm.highestPosition.tS, false});
     }
     if (jm.lowestPosition.value < limits.minDeg - kLimitSlack) {
-        violations->push_back(LimitViolation{joint, LimitQuantity::Position, jm.lowestPosition.value, limits.minDeg,
+        violations->push_back(LimitViolation{joint, Quantity::Position, jm.lowestPosition.value, limits.minDeg,
                                              jm.lowestPosition.tS, false});
     }
     addRateViolations(tr, joint, jm, *violations);

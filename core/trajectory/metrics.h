@@ -4,6 +4,7 @@
 // and rates made unbounded by a step in a lower derivative (e.g. linear at its ends).
 
 #include "common/peak.h"
+#include "common/quantity.h"
 #include "trajectory/trajectory.h"
 
 #include <array>
@@ -11,13 +12,6 @@
 #include <vector>
 
 namespace spoonbot {
-
-enum class LimitQuantity { Position, Velocity, Acceleration, Jerk };
-
-//! "position", "velocity", "acceleration", "jerk"
-const char *quantityName(LimitQuantity quantity);
-//! "deg", "deg/s", "deg/s^2", "deg/s^3"
-const char *unitOf(LimitQuantity quantity);
 
 struct JointMetrics
 {
@@ -34,7 +28,7 @@ struct JointMetrics
 struct LimitViolation
 {
     int joint = 0;                              //!< 0-based
-    LimitQuantity quantity = LimitQuantity::Velocity;
+    Quantity quantity = Quantity::Velocity;
     double value = 0.0;  //!< offending value (signed q for position, |x| for rates; inf if unbounded)
     double limit = 0.0;  //!< the limit it breaks (min or max for position)
     double tS = 0.0;     //!< [s] where (the earliest step for an unbounded rate)

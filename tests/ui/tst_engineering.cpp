@@ -63,16 +63,16 @@ private slots:
     void tableVIIShowsFourProfilesOnEveryChart_data()
     {
         QTest::addColumn<int>("quantity");
-        QTest::newRow("position") << int(CurveQuantity::Position);
-        QTest::newRow("velocity") << int(CurveQuantity::Velocity);
-        QTest::newRow("acceleration") << int(CurveQuantity::Acceleration);
-        QTest::newRow("jerk") << int(CurveQuantity::Jerk);
+        QTest::newRow("position") << int(Quantity::Position);
+        QTest::newRow("velocity") << int(Quantity::Velocity);
+        QTest::newRow("acceleration") << int(Quantity::Acceleration);
+        QTest::newRow("jerk") << int(Quantity::Jerk);
     }
     void tableVIIShowsFourProfilesOnEveryChart()
     {
         QFETCH(int, quantity);
         EngineeringScreen screen(defaultRobotModel());
-        const QList<QLineSeries *> series = screen.charts().visibleSeries(static_cast<CurveQuantity>(quantity));
+        const QList<QLineSeries *> series = screen.charts().visibleSeries(static_cast<Quantity>(quantity));
         QStringList names;
         for (QLineSeries *s : series) {
             names << s->name();

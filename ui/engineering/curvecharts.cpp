@@ -21,26 +21,26 @@ const QColor kCurveColours[] = {QColor(0, 114, 178), QColor(213, 94, 0), QColor(
 const Qt::PenStyle kJointStyles[kJointCount] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine,
                                                 Qt::DashDotDotLine};
 
-QString chartTitle(CurveQuantity quantity)
+QString chartTitle(Quantity quantity)
 {
     switch (quantity) {
-    case CurveQuantity::Position: return QObject::tr("position q [°]");
-    case CurveQuantity::Velocity: return QObject::tr("velocity v [°/s]");
-    case CurveQuantity::Acceleration: return QObject::tr("acceleration a [°/s²]");
-    case CurveQuantity::Jerk: return QObject::tr("jerk j [°/s³]");
+    case Quantity::Position: return QObject::tr("position q [°]");
+    case Quantity::Velocity: return QObject::tr("velocity v [°/s]");
+    case Quantity::Acceleration: return QObject::tr("acceleration a [°/s²]");
+    case Quantity::Jerk: return QObject::tr("jerk j [°/s³]");
     }
     return {};
 }
 
 QString symbolOf(int quantity)
 {
-    static const char *const symbols[kCurveQuantityCount] = {"q", "v", "a", "j"};
+    static const char *const symbols[kQuantityCount] = {"q", "v", "a", "j"};
     return QString::fromLatin1(symbols[quantity]);
 }
 
 QString unitText(int quantity)
 {
-    static const char *const units[kCurveQuantityCount] = {"°", "°/s", "°/s²", "°/s³"};
+    static const char *const units[kQuantityCount] = {"°", "°/s", "°/s²", "°/s³"};
     return QString::fromUtf8(units[quantity]);
 }
 
@@ -50,9 +50,9 @@ CurveCharts::CurveCharts(QWidget *parent) : QWidget(parent)
 {
     auto *grid = new QGridLayout(this);
     grid->setContentsMargins(0, 0, 0, 0);
-    for (int k = 0; k < kCurveQuantityCount; ++k) {
+    for (int k = 0; k < kQuantityCount; ++k) {
         auto *chart = new QChart;
-        const auto quantity = static_cast<CurveQuantity>(k);
+        const auto quantity = static_cast<Quantity>(k);
         chart->setTitle(chartTitle(quantity));
         chart->setMargins(QMargins(4, 4, 4, 4));
         // The colours and dashes mean the same on all four charts: one legend is enough
@@ -87,7 +87,7 @@ void CurveCharts::setCurves(const std::vector<ComparisonCurve> &curves,
         labels << curve.label;
     if (labels != m_labels)
         rebuildSeries(curves);
-    for (int k = 0; k < kCurveQuantityCount; ++k) {
+    for (int k = 0; k < kQuantityCount; ++k) {
         for (std::size_t c = 0; c < curves.size(); ++c)
             for (int j = 0; j < kJointCount; ++j) {
                 QLineSeries *series = m_charts[k].series[c * kJointCount + static_cast<std::size_t>(j)];
@@ -101,7 +101,7 @@ void CurveCharts::setCurves(const std::vector<ComparisonCurve> &curves,
 void CurveCharts::rebuildSeries(const std::vector<ComparisonCurve> &curves)
 {
     m_labels.clear();
-    for (int k = 0; k < kCurveQuantityCount; ++k) {
+    for (int k = 0; k < kQuantityCount; ++k) {
         QChart *chart = m_views[k]->chart();
         chart->removeAllSeries();
         m_charts[k].series.clear();
@@ -152,7 +152,7 @@ void CurveCharts::fitAxes(int quantity)
     m_charts[quantity].valueAxis->applyNiceNumbers();
 }
 
-QList<QLineSeries *> CurveCharts::visibleSeries(CurveQuantity quantity) const
+QList<QLineSeries *> CurveCharts::visibleSeries(Quantity quantity) const
 {
     QList<QLineSeries *> visible;
     for (QLineSeries *series : m_charts[static_cast<std::size_t>(quantity)].series)

@@ -28,8 +28,8 @@ public:
     void setCurves(const std::vector<ComparisonCurve> &curves, const std::array<bool, kJointCount> &shownJoints);
 
     //! The visible series of one chart, in curve then joint order.
-    QList<QLineSeries *> visibleSeries(CurveQuantity quantity) const;
-    QChartView *view(CurveQuantity quantity) const { return m_views[static_cast<std::size_t>(quantity)]; }
+    QList<QLineSeries *> visibleSeries(Quantity quantity) const;
+    QChartView *view(Quantity quantity) const { return m_views[static_cast<std::size_t>(quantity)]; }
     //! What the pointer last hovered: "septic J5: t = 3.00 s, v = 37.00 deg/s".
     QString hoverText() const;
     //! Shows or hides the hover read-out line (a picture of the charts has none).
@@ -46,8 +46,8 @@ private:
     void rebuildSeries(const std::vector<ComparisonCurve> &curves);
     void fitAxes(int quantity);
 
-    std::array<QChartView *, kCurveQuantityCount> m_views{};
-    std::array<Chart, kCurveQuantityCount> m_charts{};
+    std::array<QChartView *, kQuantityCount> m_views{};
+    std::array<Chart, kQuantityCount> m_charts{};
     QStringList m_labels; //!< curve labels the series were built for
     QLabel *m_hover = nullptr;
 };

@@ -7,13 +7,13 @@
 namespace spoonbot {
 namespace {
 
-int columnOf(LimitQuantity quantity)
+int columnOf(Quantity quantity)
 {
     switch (quantity) {
-    case LimitQuantity::Position: return MetricsTable::LimitsColumn;
-    case LimitQuantity::Velocity: return MetricsTable::PeakVelocityColumn;
-    case LimitQuantity::Acceleration: return MetricsTable::PeakAccelColumn;
-    case LimitQuantity::Jerk: return MetricsTable::PeakJerkColumn;
+    case Quantity::Position: return MetricsTable::LimitsColumn;
+    case Quantity::Velocity: return MetricsTable::PeakVelocityColumn;
+    case Quantity::Acceleration: return MetricsTable::PeakAccelColumn;
+    case Quantity::Jerk: return MetricsTable::PeakJerkColumn;
     }
     return MetricsTable::LimitsColumn;
 }

@@ -64,7 +64,7 @@ private slots:
         QCOMPARE(m.violations.size(), std::size_t(1));
         const LimitViolation &v = m.violations.front();
         QCOMPARE(v.joint, kPaperJoint);
-        QCOMPARE(v.quantity, LimitQuantity::Velocity);
+        QCOMPARE(v.quantity, Quantity::Velocity);
         QVERIFY(std::abs(v.value - 2.1875 * kPaperDeltaDeg / 6.0) < 1e-9);
         QVERIFY(std::abs(v.tS - 3.0) < 1e-6);
         QCOMPARE(v.limit, 30.0);
@@ -88,7 +88,7 @@ private slots:
         QVERIFY(std::abs(high.tS - 1.0 / 3.0) < 1e-6);
         QVERIFY(!m.violations.empty());
         const LimitViolation &v = m.violations.front();
-        QCOMPARE(v.quantity, LimitQuantity::Position);
+        QCOMPARE(v.quantity, Quantity::Position);
         QCOMPARE(v.limit, 10.0);
         QVERIFY(v.toString().find("position of joint 1 is 14.9259 deg") == 0);
     }

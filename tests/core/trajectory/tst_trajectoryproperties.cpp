@@ -206,7 +206,7 @@ private slots:
             const QByteArray where = QString("case %1, %2").arg(c).arg(toString(in.profile).c_str()).toLatin1();
             for (const TrajectoryMetrics *m : {&fast, &slow}) {
                 for (const LimitViolation &v : m->violations)
-                    QVERIFY2(v.unbounded && v.quantity == LimitQuantity::Jerk, (where + " " + v.toString().c_str()).constData());
+                    QVERIFY2(v.unbounded && v.quantity == Quantity::Jerk, (where + " " + v.toString().c_str()).constData());
             }
             for (int i = 0; i < kJointCount; ++i) {
                 const JointMetrics &f = fast.joints[static_cast<std::size_t>(i)];
