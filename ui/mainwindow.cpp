@@ -210,7 +210,7 @@ void MainWindow::showProfile()
         if (p->homeDeg)
             poses.insert(tr("Home"), *p->homeDeg);
         for (int b = 0; b < session::kBowlCount; ++b) {
-            if (const auto &above = p->bowls[static_cast<std::size_t>(b)].aboveDeg) {
+            if (const auto &above = p->bowls[static_cast<std::size_t>(b)].above.jointsDeg) {
                 poses.insert(tr("Bowl %1").arg(b + 1), *above);
                 bowlTipsMm.push_back(fk.jntToSpoon(*above).tipMm);
             }

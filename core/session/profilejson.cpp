@@ -52,14 +52,13 @@ Result<UserProfile> parseUserProfile(const QByteArray &json, const QString &fall
     const int bowls = std::min(kBowlCount, static_cast<int>(file->poses.bowls.size()));
     for (int b = 0; b < bowls; ++b) {
         const BowlPose &in = file->poses.bowls[static_cast<std::size_t>(b)];
-        TaughtBowl &out = profile.bowls[static_cast<std::size_t>(b)];
-        out.dipDepthMm = in.dipDepthMm;
-        out.scoopLengthMm = in.scoopLengthMm;
+        BowlPose &out = profile.bowls[static_cast<std::size_t>(b)];
+        out = BowlPose{TaughtPose{}, in.dipDepthMm, in.scoopLengthMm}; // joint angles only, below
         if (isTaught(bowlKey(b))) {
             Result<JointVector> q = joints(in.above, QStringLiteral("bowls[%1].pose").arg(b));
             if (!q)
                 return q.error();
-            out.aboveDeg = *q;
+            out.above.jointsDeg = *q;
         }
     }
     profile.parameters = file->parameters;
@@ -76,13 +75,10 @@ QByteArray userProfileToJson(const UserProfile &profile)
     if (profile.homeDeg)
         taught.append(QStringLiteral("home"));
     for (int b = 0; b < kBowlCount; ++b) {
-        const TaughtBowl &in = profile.bowls[static_cast<std::size_t>(b)];
-        BowlPose out;
-        out.above.jointsDeg = in.aboveDeg.value_or(placeholder);
-        out.dipDepthMm = in.dipDepthMm;
-        out.scoopLengthMm = in.scoopLengthMm;
-        file.poses.bowls.push_back(out);
-        if (in.aboveDeg)
+        const BowlPose &in = profile.bowls[static_cast<std::size_t>(b)];
+        BowlPose &out = file.poses.bowls.emplace_back(in);
+        out.above.jointsDeg = in.above.jointsDeg.value_or(placeholder);
+        if (in.above.jointsDeg)
             taught.append(bowlKey(b));
     }
     file.poses.mouth.jointsDeg = profile.mouthDeg.value_or(placeholder);

@@ -67,7 +67,7 @@ Status validateProfile(const RobotModel &model, const UserProfile &profile)
         if (!profile.bowlTaught(b))
             continue;
         const std::string name = "bowl " + std::to_string(b + 1);
-        if (Status s = withinLimits(model, *profile.bowls[static_cast<std::size_t>(b)].aboveDeg, name); !s)
+        if (Status s = withinLimits(model, *profile.bowls[static_cast<std::size_t>(b)].above.jointsDeg, name); !s)
             return s;
     }
     if (!profile.canFeed())

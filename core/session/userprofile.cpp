@@ -12,7 +12,7 @@ CycleParameters UserProfile::defaultParameters()
 
 bool UserProfile::bowlTaught(int bowl) const
 {
-    return bowl >= 0 && bowl < kBowlCount && bowls[static_cast<std::size_t>(bowl)].aboveDeg.has_value();
+    return bowl >= 0 && bowl < kBowlCount && bowls[static_cast<std::size_t>(bowl)].above.jointsDeg.has_value();
 }
 
 bool UserProfile::canFeed() const
@@ -38,15 +38,10 @@ Result<CycleRequest> toCycleRequest(const UserProfile &profile, int bowl)
         return Error{ErrorCode::InvalidArgument, "mouth is not taught yet"};
     if (!profile.bowlTaught(bowl))
         return Error{ErrorCode::InvalidArgument, "bowl " + std::to_string(bowl + 1) + " is not taught yet"};
-    const TaughtBowl &chosen = profile.bowls[static_cast<std::size_t>(bowl)];
     CycleRequest request;
     request.poses.home.jointsDeg = profile.homeDeg;
     request.poses.mouth.jointsDeg = profile.mouthDeg;
-    BowlPose pose;
-    pose.above.jointsDeg = chosen.aboveDeg;
-    pose.dipDepthMm = chosen.dipDepthMm;
-    pose.scoopLengthMm = chosen.scoopLengthMm;
-    request.poses.bowls.push_back(pose);
+    request.poses.bowls.push_back(profile.bowls[static_cast<std::size_t>(bowl)]);
     request.parameters = profile.parameters;
     request.parameters.bowl = 0;
     return request;

@@ -16,18 +16,12 @@ namespace spoonbot::session {
 //! Bowls a profile can teach (the caregiver screen shows one button each).
 inline constexpr int kBowlCount = 4;
 
-struct TaughtBowl
-{
-    std::optional<JointVector> aboveDeg; //!< [deg] the spoon above the bowl; empty = not taught
-    double dipDepthMm = 20.0;            //!< [mm] >= 0, straight down into the food
-    double scoopLengthMm = 15.0;         //!< [mm] >= 0, drag along the spoon's heading
-};
-
 struct UserProfile
 {
     QString name;
     std::optional<JointVector> homeDeg;  //!< [deg] empty = not taught
-    std::array<TaughtBowl, kBowlCount> bowls{};
+    //! Taught when its above.jointsDeg is set (a profile keeps joint angles, never tip poses).
+    std::array<BowlPose, kBowlCount> bowls{};
     std::optional<JointVector> mouthDeg; //!< [deg] empty = not taught
     //! Speed preset, dwell (0 = wait for Done) and the rest; `bowl` is ignored (Feed chooses).
     CycleParameters parameters = defaultParameters();

@@ -83,7 +83,7 @@ private slots:
             QTest::mouseClick(teach->saveHomeButton(), Qt::LeftButton);
             QCOMPARE(teach->messageLabel()->text(), QStringLiteral("Saved as home."));
 
-            QVERIFY(jogTo(bench, *poses.bowls[1].aboveDeg));
+            QVERIFY(jogTo(bench, *poses.bowls[1].above.jointsDeg));
             type(teach->bowlSpin(), 2);
             type(teach->dipSpin(), 25.0);
             QTest::mouseClick(teach->saveBowlButton(), Qt::LeftButton);
@@ -101,7 +101,7 @@ private slots:
         QVERIFY(loaded.has_value());
         QCOMPARE(loaded->name, QStringLiteral("Dora"));
         QVERIFY(maxDistanceDeg(*loaded->homeDeg, *poses.homeDeg) < 1e-9);
-        QVERIFY(maxDistanceDeg(*loaded->bowls[1].aboveDeg, *poses.bowls[1].aboveDeg) < 1e-9);
+        QVERIFY(maxDistanceDeg(*loaded->bowls[1].above.jointsDeg, *poses.bowls[1].above.jointsDeg) < 1e-9);
         QVERIFY(maxDistanceDeg(*loaded->mouthDeg, *poses.mouthDeg) < 1e-9);
         QCOMPARE(loaded->bowls[1].dipDepthMm, 25.0);
         QVERIFY(!loaded->bowlTaught(0));
@@ -130,7 +130,7 @@ private slots:
         QTemporaryDir dir;
         test::GuiBench bench(dir.path());
         session::UserProfile before = test::taughtProfile(QStringLiteral("Dora"));
-        before.bowls[0].aboveDeg.reset();
+        before.bowls[0].above.jointsDeg.reset();
         QVERIFY(bench.context.profiles().save(before).ok());
         QVERIFY(bench.showWindow());
         QVERIFY(bench.connect());
@@ -139,7 +139,7 @@ private slots:
         const QString path = bench.context.profiles().pathOf(QStringLiteral("Dora"));
         const QByteArray onDisk = readAll(path);
 
-        QVERIFY(jogTo(bench, *test::taughtProfile().bowls[0].aboveDeg));
+        QVERIFY(jogTo(bench, *test::taughtProfile().bowls[0].above.jointsDeg));
         {
             const test::FileSizeLimit fullDisk(64); // a profile file is ~2 KiB
             QVERIFY(fullDisk.active());

@@ -148,7 +148,7 @@ QWidget *TeachScreen::buildMoveBox()
     };
     add(tr("Home"), [](const UserProfile &p) { return p.homeDeg; });
     for (int b = 0; b < session::kBowlCount; ++b)
-        add(tr("Bowl %1").arg(b + 1), [b](const UserProfile &p) { return p.bowls[static_cast<std::size_t>(b)].aboveDeg; });
+        add(tr("Bowl %1").arg(b + 1), [b](const UserProfile &p) { return p.bowls[static_cast<std::size_t>(b)].above.jointsDeg; });
     add(tr("Mouth"), [](const UserProfile &p) { return p.mouthDeg; });
     return box;
 }
@@ -167,8 +167,8 @@ bool TeachScreen::savePose(Slot slot)
     case Slot::Home: candidate.homeDeg = pose; what = tr("home"); break;
     case Slot::Mouth: candidate.mouthDeg = pose; what = tr("mouth"); break;
     case Slot::Bowl: {
-        session::TaughtBowl &bowl = candidate.bowls[static_cast<std::size_t>(m_bowl->value() - 1)];
-        bowl.aboveDeg = pose;
+        BowlPose &bowl = candidate.bowls[static_cast<std::size_t>(m_bowl->value() - 1)];
+        bowl.above.jointsDeg = pose;
         bowl.dipDepthMm = m_dip->value();
         bowl.scoopLengthMm = m_scoop->value();
         what = tr("bowl %1").arg(m_bowl->value());
@@ -211,9 +211,9 @@ void TeachScreen::showMarkers()
     std::vector<Eigen::Vector3d> bowls;
     std::optional<Eigen::Vector3d> mouth;
     if (p) {
-        for (const session::TaughtBowl &b : p->bowls) {
-            if (b.aboveDeg)
-                bowls.push_back(fk.jntToSpoon(*b.aboveDeg).tipMm);
+        for (const BowlPose &b : p->bowls) {
+            if (b.above.jointsDeg)
+                bowls.push_back(fk.jntToSpoon(*b.above.jointsDeg).tipMm);
         }
         if (p->mouthDeg)
             mouth = fk.jntToSpoon(*p->mouthDeg).tipMm;

@@ -11,8 +11,8 @@ inline session::UserProfile taughtProfile(const QString &name = QStringLiteral("
     session::UserProfile p;
     p.name = name;
     p.homeDeg = (JointVector() << 90.0, 90.0, 0.0, 0.0, -90.0).finished();
-    p.bowls[0].aboveDeg = (JointVector() << 60.0, 60.0, 40.0, 20.0, -120.0).finished();
-    p.bowls[1].aboveDeg = (JointVector() << 120.0, 60.0, 40.0, 20.0, -120.0).finished();
+    p.bowls[0].above.jointsDeg = (JointVector() << 60.0, 60.0, 40.0, 20.0, -120.0).finished();
+    p.bowls[1].above.jointsDeg = (JointVector() << 120.0, 60.0, 40.0, 20.0, -120.0).finished();
     p.mouthDeg = (JointVector() << 90.0, 30.0, 30.0, 30.0, -90.0).finished();
     return p;
 }

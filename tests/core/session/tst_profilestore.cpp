@@ -64,7 +64,7 @@ private slots:
         QCOMPARE(back->name, QStringLiteral("Anna"));
         QVERIFY(back->homeDeg->isApprox(*p.homeDeg));
         QVERIFY(back->mouthDeg->isApprox(*p.mouthDeg));
-        QVERIFY(back->bowls[0].aboveDeg->isApprox(*p.bowls[0].aboveDeg));
+        QVERIFY(back->bowls[0].above.jointsDeg->isApprox(*p.bowls[0].above.jointsDeg));
         QCOMPARE(back->bowls[1].dipDepthMm, 12.5);
         QCOMPARE(back->bowls[1].scoopLengthMm, 7.0);
         QVERIFY(!back->bowlTaught(2));
@@ -88,14 +88,14 @@ private slots:
     {
         UserProfile p;
         p.name = QStringLiteral("New");
-        p.bowls[2].aboveDeg = (JointVector() << 1, 2, 3, 4, 5).finished();
+        p.bowls[2].above.jointsDeg = (JointVector() << 1, 2, 3, 4, 5).finished();
         Result<UserProfile> back = parseUserProfile(userProfileToJson(p), QString());
         QVERIFY(back.ok());
         QVERIFY(!back->homeDeg);
         QVERIFY(!back->mouthDeg);
         QVERIFY(!back->bowlTaught(0));
         QVERIFY(back->bowlTaught(2));
-        QCOMPARE((*back->bowls[2].aboveDeg)[4], 5.0);
+        QCOMPARE((*back->bowls[2].above.jointsDeg)[4], 5.0);
         QVERIFY(!back->canFeed());
     }
 
@@ -109,7 +109,7 @@ private slots:
         QVERIFY2(p.ok(), p.error().message.c_str());
         QCOMPARE(p->name, QStringLiteral("imported"));
         QVERIFY(p->canFeed());
-        QCOMPARE((*p->bowls[0].aboveDeg)[0], 30.0);
+        QCOMPARE((*p->bowls[0].above.jointsDeg)[0], 30.0);
         QVERIFY(!p->bowlTaught(1));
     }
 

@@ -41,8 +41,8 @@ inline PosesFile posesVariant(int variant)
     PosesFile file;
     file.poses.home.jointsDeg = p.homeDeg;
     file.poses.mouth.jointsDeg = p.mouthDeg;
-    for (const session::TaughtBowl &bowl : p.bowls)
-        file.poses.bowls.push_back(BowlPose{TaughtPose{bowl.aboveDeg.value_or(*p.homeDeg), {}}, 20.0 + variant, 15.0});
+    for (const BowlPose &bowl : p.bowls)
+        file.poses.bowls.push_back(BowlPose{TaughtPose{bowl.above.jointsDeg.value_or(*p.homeDeg), {}}, 20.0 + variant, 15.0});
     file.parameters = p.parameters;
     return file;
 }
