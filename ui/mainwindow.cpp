@@ -90,7 +90,8 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
             m_stopBar->setProfileText(tr("%1 (not saved: %2)").arg(p.name, plainSaveReason(saved.error())));
     });
     connect(m_engineering, &EngineeringScreen::executeRequested, this, [this](const ExecutablePlan &plan) {
-        const Status result = m_context.session().runPlan(plan);
+        const auto started = m_context.session().runPlan(plan);
+        const Status result = started ? Status(Done{}) : Status(started.error());
         if (result)
             m_context.recorder().recordNextPlan();
         m_engineering->showRunResult(result);

@@ -154,6 +154,7 @@ int runRun(const QStringList &arguments)
     session::FeedingSession runner(robot, *model);
     int exitCode = kExitFailure;
     std::unique_ptr<QSocketNotifier> continueKey; // Enter = Done, while the cycle waits at the mouth
+    std::shared_ptr<const session::Motion> move; // the handle of the single move
     bool interrupted = false;
     const auto finish = [&](int code) {
         exitCode = code;
@@ -166,7 +167,20 @@ int runRun(const QStringList &arguments)
     QObject::connect(&robot, &link::RobotLink::connected, [&](const link::LinkInfo &info) {
         err << "connected to " << info.displayName << " (firmware " << info.firmwareVersion << ")\n";
         err.flush();
-        const Status started = request->move ? runner.runPlan(*request->move) : runner.runCycle(*request->cycle);
+        Status started = Done{};
+        if (request->move) {
+            const auto motion = runner.runPlan(*request->move);
+            started = motion ? Status(Done{}) : Status(motion.error());
+            if (motion) {
+                move = *motion;
+                QObject::connect(move.get(), &session::Motion::ended, [&](session::Motion::Outcome outcome) {
+                    if (outcome == session::Motion::Outcome::Reached)
+                        finish(kExitOk);
+                });
+            }
+        } else {
+            started = runner.runCycle(*request->cycle);
+        }
         if (!started) {
             err << "spoonbot-cli: " << started.error().message.c_str() << '\n';
             finish(kExitBadInput);
@@ -210,7 +224,6 @@ int runRun(const QStringList &arguments)
             << "crc_errors: " << s.crcErrors << '\n';
         out.flush();
     });
-    QObject::connect(&runner, &session::FeedingSession::planFinished, [&] { finish(kExitOk); });
     QObject::connect(&runner, &session::FeedingSession::cycleFinished, [&] { finish(kExitOk); });
     QObject::connect(&runner, &session::FeedingSession::stateChanged, [&](session::SessionState state) {
         if (state != session::SessionState::WaitingForDone || continueKey)

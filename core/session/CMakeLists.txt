@@ -4,6 +4,7 @@ add_library(spoonbot_session STATIC
     appcontext.cpp appcontext.h
     caregiverphase.cpp caregiverphase.h
     feedingsession.cpp feedingsession.h feedingsessionmoves.cpp
+    motion.cpp motion.h
     profilejson.cpp profilejson.h
     profilestore.cpp profilestore.h
     teachmath.cpp teachmath.h

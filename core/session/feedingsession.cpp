@@ -20,9 +20,15 @@ FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, Q
     connect(&m_link, &link::RobotLink::finished, this, &FeedingSession::onFinished);
     connect(&m_link, &link::RobotLink::stopped, this, &FeedingSession::onStopped);
     connect(&m_link, &link::RobotLink::errorOccurred, this,
-            [this](const link::LinkError &error) { m_faultReason = error.message; });
+            [this](const link::LinkError &error) {
+                m_faultReason = error.message;
+                if (m_motion && m_link.state() == link::LinkState::Faulted)
+                    m_motion->end(Motion::Outcome::Failed, error.message);
+            });
     connect(&m_link, &link::RobotLink::disconnected, this, [this](const QString &reason) {
         m_faultReason = reason;
+        if (m_motion)
+            m_motion->end(Motion::Outcome::Failed, reason);
         m_activity = Activity::None;
         m_waitingForDone = false;
         m_afterContinue.reset();
@@ -187,6 +193,8 @@ void FeedingSession::latchStop()
     // A cycle (or a way back) stopped on its way: the spoon must be brought back first.
     if (m_waitingForDone || m_activity == Activity::Feeding || m_activity == Activity::Returning)
         m_stoppedAt = stopPlaceOf(m_plannerPhase);
+    if (m_motion)
+        m_motion->end(Motion::Outcome::Stopped, tr("stopped: STOP latched"));
     m_stopLatched = true;
     m_activity = Activity::None;
     m_waitingForDone = false;
@@ -214,6 +222,8 @@ void FeedingSession::clearStop()
 
 void FeedingSession::onProgress(double executedS, double /*durationS*/, const QString &phase)
 {
+    if (m_motion)
+        m_motion->setPlayedS(executedS);
     if (m_activity != Activity::Feeding && m_activity != Activity::Returning)
         return;
     if (m_cycleTotalS > 0.0) {
@@ -229,6 +239,8 @@ void FeedingSession::onFinished()
 {
     const Activity finished = m_activity;
     m_heldDeg = finished == Activity::None ? std::nullopt : m_planEndDeg;
+    if (m_motion)
+        m_motion->end(Motion::Outcome::Reached);
     m_activity = Activity::None;
     if (finished == Activity::Feeding && m_afterContinue) {
         m_waitingForDone = true;
@@ -238,7 +250,6 @@ void FeedingSession::onFinished()
         endCycle();
     } else if (finished == Activity::Plan) {
         updateState();
-        emit planFinished();
     } else if (finished == Activity::Teaching) {
         updateState();
         if (m_queuedTargetDeg) {

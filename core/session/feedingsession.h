@@ -11,6 +11,7 @@
 #include "link/robotlink.h"
 #include "robot/robotmodel.h"
 #include "session/caregiverphase.h"
+#include "session/motion.h"
 #include "session/userprofile.h"
 
 #include <QObject>
@@ -58,8 +59,11 @@ public:
     //! start first if the arm is elsewhere, then as feed() does — phases, progress, Done.
     Status runCycle(const FeedingPlan &cycle);
     //! Runs one plan (the Engineering screen's curve, the command line's move) through the
-    //! link's gate; planFinished() follows, and the arm is known to hold its end.
-    Status runPlan(const ExecutablePlan &plan);
+    //! link's gate; its handle says how it goes and ends, and once it is reached the
+    //! session knows the arm holds its end.
+    Result<std::shared_ptr<const Motion>> runPlan(const ExecutablePlan &plan);
+    //! The handle of the newest motion started (any source); empty before the first.
+    std::shared_ptr<const Motion> motion() const { return m_motion; }
     //! At the mouth with dwell 0: retreat and return home.
     void done();
     void pause();
@@ -106,8 +110,6 @@ signals:
     void cycleFinished();
     //! A teach move reached its target (none queued after it).
     void moveFinished();
-    //! A plan of runPlan() reached its end.
-    void planFinished();
 
 private:
     //! Latches STOP and forgets every motion in progress or queued (no signal).
@@ -148,6 +150,7 @@ private:
     std::optional<JointVector> m_planEndDeg;    //!< [deg] where the running plan ends
     std::optional<JointVector> m_heldDeg;       //!< [deg] where the last finished plan left the arm
     std::optional<JointVector> m_queuedTargetDeg; //!< [deg] next teach target
+    std::shared_ptr<Motion> m_motion;             //!< the newest motion's handle
 };
 
 //! Within kAtPoseToleranceDeg of each other on every joint.

@@ -49,11 +49,13 @@ Status FeedingSession::moveTo(const JointVector &targetDeg)
     return run(toExecutablePlan(*move), Activity::Teaching);
 }
 
-Status FeedingSession::runPlan(const ExecutablePlan &plan)
+Result<std::shared_ptr<const Motion>> FeedingSession::runPlan(const ExecutablePlan &plan)
 {
     if (m_state != SessionState::Ready)
         return Error{ErrorCode::Infeasible, feedBlockedReason(0).toStdString()};
-    return run(plan, Activity::Plan);
+    if (Status s = run(plan, Activity::Plan); !s)
+        return s.error();
+    return std::shared_ptr<const Motion>(m_motion);
 }
 
 Status FeedingSession::run(const ExecutablePlan &plan, Activity activity)
@@ -62,6 +64,9 @@ Status FeedingSession::run(const ExecutablePlan &plan, Activity activity)
         return s;
     m_activity = activity;
     m_planEndDeg = plan.at(plan.durationS).q;
+    if (m_motion)
+        m_motion->end(Motion::Outcome::Failed, QStringLiteral("another motion started"));
+    m_motion = std::make_shared<Motion>(plan.durationS, *m_planEndDeg);
     m_heldDeg.reset();
     updateState();
     return Done{};

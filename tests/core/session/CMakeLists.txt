@@ -4,3 +4,4 @@ spoonbot_add_qtest(NAME tst_feedingsession SOURCES tst_feedingsession.cpp sessio
                    ../link/simbench.h LIBS spoonbot_session)
 spoonbot_add_qtest(NAME tst_telemetryrecorder SOURCES tst_telemetryrecorder.cpp ../link/simbench.h
                    LIBS spoonbot_session)
+spoonbot_add_qtest(NAME tst_motionhandle SOURCES tst_motionhandle.cpp ../link/simbench.h LIBS spoonbot_session)
