@@ -30,6 +30,7 @@ set(SPOONBOT_APP_ID org.spoonbot.spoonbot)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SpoonbotWarnings)
 
+add_subdirectory(protocol)
 add_subdirectory(core)
 add_subdirectory(app)
 if(SPOONBOT_BUILD_GUI)

@@ -2,6 +2,7 @@
 # kinematics ones have no Qt. Each subdirectory adds itself to spoonbot_core.
 add_library(spoonbot_core INTERFACE)
 add_library(spoonbot::core ALIAS spoonbot_core)
+target_link_libraries(spoonbot_core INTERFACE spoonbot_protocol) # ../protocol, host and firmware
 
 add_subdirectory(common)
 add_subdirectory(storage)
@@ -9,8 +10,10 @@ add_subdirectory(robot)
 add_subdirectory(kinematics)
 add_subdirectory(trajectory)
 add_subdirectory(cycle)
-add_subdirectory(protocol)
+add_subdirectory(ports)
 add_subdirectory(link)
+add_subdirectory(sim)
+add_subdirectory(flash)
 add_subdirectory(session)
 add_subdirectory(compare)
 add_subdirectory(export)

@@ -23,6 +23,7 @@ function(spoonbot_add_qtest)
         TIMEOUT 600)
 endfunction()
 
+add_subdirectory(protocol)
 add_subdirectory(core)
 if(TARGET spoonbot_firmware_logic)
     add_subdirectory(firmware)

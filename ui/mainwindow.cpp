@@ -4,7 +4,7 @@
 #include "engineering/engineeringscreen.h"
 #include "escapestop.h"
 #include "kinematics/fksolverdh.h"
-#include "link/portdiscovery.h"
+#include "ports/portdiscovery.h"
 #include "plainwords.h"
 #include "settings/settingsscreen.h"
 #include "stopbar.h"

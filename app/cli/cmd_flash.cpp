@@ -4,7 +4,7 @@
 #include "commandlist.h"
 #include "options.h"
 
-#include "link/firmwareflasher.h"
+#include "flash/firmwareflasher.h"
 
 #include <QEventLoop>
 #include <QTextStream>
@@ -23,42 +23,42 @@ int runFlash(const QStringList &arguments)
                       QStringLiteral("PATH")});
     parser.addOption({QStringLiteral("hex"),
                       QStringLiteral("Intel HEX file to write (default: the installed %1).")
-                          .arg(QLatin1String(link::kFirmwareFileName)),
+                          .arg(QLatin1String(flash::kFirmwareFileName)),
                       QStringLiteral("FILE")});
     if (const auto exit = parseArguments(parser, arguments))
         return *exit;
     if (!parser.isSet(QStringLiteral("port")))
         return failInput(QStringLiteral("--port is required (flashing the wrong board overwrites its program); "
                                         "spoonbot-cli ports lists the ports"));
-    link::FlashRequest request;
+    flash::FlashRequest request;
     request.port = parser.value(QStringLiteral("port"));
     request.hexPath = parser.isSet(QStringLiteral("hex")) ? parser.value(QStringLiteral("hex"))
-                                                          : link::FirmwareFlasher::shippedFirmwarePath();
+                                                          : flash::FirmwareFlasher::shippedFirmwarePath();
     if (request.hexPath.isEmpty()) {
         return failInput(QStringLiteral("no installed firmware found (looked for %1); pass --hex FILE")
-                             .arg(link::FirmwareFlasher::firmwareSearchPaths().join(QStringLiteral(", "))));
+                             .arg(flash::FirmwareFlasher::firmwareSearchPaths().join(QStringLiteral(", "))));
     }
 
-    link::FirmwareFlasher flasher;
+    flash::FirmwareFlasher flasher;
     QTextStream err(stderr);
     QEventLoop loop;
     Status result = Error{ErrorCode::Io, "avrdude did not report"};
-    QObject::connect(&flasher, &link::FirmwareFlasher::output, [&err](const QString &text) { err << text << Qt::flush; });
-    QObject::connect(&flasher, &link::FirmwareFlasher::finished, [&](const Status &status) {
+    QObject::connect(&flasher, &flash::FirmwareFlasher::output, [&err](const QString &text) { err << text << Qt::flush; });
+    QObject::connect(&flasher, &flash::FirmwareFlasher::finished, [&](const Status &status) {
         result = status;
         loop.quit();
     });
-    err << "Flashing " << request.hexPath << " to " << link::FirmwareFlasher::portPath(request.port) << Qt::endl;
+    err << "Flashing " << request.hexPath << " to " << flash::FirmwareFlasher::portPath(request.port) << Qt::endl;
     flasher.start(request);
     if (flasher.isRunning())
         loop.exec();
     if (!result) {
         // A --hex file that is missing or unreadable is bad input, like a bad port name.
-        const bool badHex = flasher.lastFailure() == link::FlashFailure::FirmwareMissing && parser.isSet(QStringLiteral("hex"));
+        const bool badHex = flasher.lastFailure() == flash::FlashFailure::FirmwareMissing && parser.isSet(QStringLiteral("hex"));
         err << "spoonbot-cli: " << (badHex ? "--hex: " : "") << QString::fromStdString(result.error().message) << Qt::endl;
-        return badHex || flasher.lastFailure() == link::FlashFailure::InvalidRequest ? kExitBadInput : kExitFailure;
+        return badHex || flasher.lastFailure() == flash::FlashFailure::InvalidRequest ? kExitBadInput : kExitFailure;
     }
-    QTextStream(stdout) << "Flashed " << request.hexPath << " to " << link::FirmwareFlasher::portPath(request.port)
+    QTextStream(stdout) << "Flashed " << request.hexPath << " to " << flash::FirmwareFlasher::portPath(request.port)
                         << "; the board restarts with the new firmware." << Qt::endl;
     return kExitOk;
 }

@@ -4,7 +4,7 @@
 #include "jsonout.h"
 #include "options.h"
 
-#include "link/portdiscovery.h"
+#include "ports/portdiscovery.h"
 
 #include <QTextStream>
 
@@ -19,11 +19,11 @@ int runPorts(const QStringList &arguments)
     Format format = Format::Text;
     if (const auto exit = parseFormatCommand(parser, arguments, format))
         return *exit;
-    const QList<link::PortEntry> ports = link::discoverPorts();
+    const QList<ports::PortEntry> ports = ports::discoverPorts();
     const QString defaultPort = ports.first().portName;
     if (format == Format::Json) {
         QJsonArray list;
-        for (const link::PortEntry &port : ports)
+        for (const ports::PortEntry &port : ports)
             list.append(QJsonObject{{QStringLiteral("port"), port.portName},
                                     {QStringLiteral("name"), port.displayName},
                                     {QStringLiteral("system_path"), port.systemPath},
@@ -36,12 +36,12 @@ int runPorts(const QStringList &arguments)
     QTextStream out(stdout);
     if (format == Format::Csv) {
         out << "port,name,system_path,likely_arduino,simulated,default\n";
-        for (const link::PortEntry &port : ports)
+        for (const ports::PortEntry &port : ports)
             out << csvText(port.portName) << ',' << csvText(port.displayName) << ',' << csvText(port.systemPath) << ','
                 << int(port.likelyArduino) << ',' << int(port.simulated) << ',' << int(port.portName == defaultPort) << '\n';
         return kExitOk;
     }
-    for (const link::PortEntry &port : ports) {
+    for (const ports::PortEntry &port : ports) {
         out << (port.likelyArduino ? "* " : "  ") << port.portName.leftJustified(14) << ' ' << port.displayName;
         if (!port.systemPath.isEmpty() && port.systemPath != port.portName)
             out << " (" << port.systemPath << ')';

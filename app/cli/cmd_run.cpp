@@ -8,9 +8,9 @@
 #include "robotoption.h"
 
 #include "link/motiongate.h"
-#include "link/portdiscovery.h"
+#include "ports/portdiscovery.h"
 #include "link/robotlink.h"
-#include "link/transportfactory.h"
+#include "sim/transportfactory.h"
 #include "session/feedingsession.h"
 
 #include <QCoreApplication>
@@ -145,11 +145,11 @@ int runRun(const QStringList &arguments)
     if (!request)
         return failInput(request.error());
     const QString port = parser.isSet(QStringLiteral("port")) ? parser.value(QStringLiteral("port"))
-                                                              : link::defaultPortName();
+                                                              : ports::defaultPortName();
 
     QTextStream err(stderr);
     QTextStream out(stdout);
-    link::RobotLink robot(link::defaultTransportFactory(fixedModel(*model)));
+    link::RobotLink robot(sim::defaultTransportFactory(fixedModel(*model)));
     // The GUI's runner: the same gate, the same cycle, the same wait at the mouth.
     session::FeedingSession runner(robot, *model);
     int exitCode = kExitFailure;

@@ -1,7 +1,7 @@
 #include "link/robotlink.h"
 
 #include "link/linkconstants.h"
-#include "link/portdiscovery.h"
+#include "ports/portdiscovery.h"
 
 namespace spoonbot::link {
 
@@ -69,7 +69,7 @@ void RobotLink::connectTo(const QString &portName, const RobotModel &model)
     m_portName = portName;
     m_info = LinkInfo{};
     m_info.portName = portName;
-    m_info.displayName = isSimulatedPort(portName) ? simulatedRobotName() : portName;
+    m_info.displayName = ports::isSimulatedPort(portName) ? ports::simulatedRobotName() : portName;
     m_transport = m_factory(portName);
     connect(m_transport.get(), &Transport::bytesReceived, this, &RobotLink::onBytes);
     connect(m_transport.get(), &Transport::lost, this, [this](const QString &message) {

@@ -12,6 +12,6 @@ add_library(spoonbot_session STATIC
     userprofile.cpp userprofile.h
 )
 add_library(spoonbot::session ALIAS spoonbot_session)
-target_link_libraries(spoonbot_session PUBLIC spoonbot_storage spoonbot_cycle spoonbot_link spoonbot_trajectory Qt6::Core)
+target_link_libraries(spoonbot_session PUBLIC spoonbot_storage spoonbot_cycle spoonbot_link spoonbot_sim spoonbot_trajectory Qt6::Core)
 spoonbot_set_warnings(spoonbot_session)
 target_link_libraries(spoonbot_core INTERFACE spoonbot_session)

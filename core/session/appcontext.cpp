@@ -1,12 +1,12 @@
 #include "session/appcontext.h"
 
-#include "link/transportfactory.h"
+#include "sim/transportfactory.h"
 
 namespace spoonbot::session {
 
 AppContext::AppContext(link::TransportFactory factory, QString profileDirectory, QObject *parent)
     : QObject(parent)
-    , m_link(factory ? std::move(factory) : link::defaultTransportFactory(m_config.source()))
+    , m_link(factory ? std::move(factory) : sim::defaultTransportFactory(m_config.source()))
     , m_profiles(std::move(profileDirectory))
     , m_session(m_link, m_config.model())
     , m_recorder(m_link)

@@ -10,7 +10,7 @@ set(AVR_MCU atmega2560)
 # The portable controller and the wire codec are the very sources the host tests run.
 file(GLOB portable_sources CONFIGURE_DEPENDS
     ${SPOONBOT_SOURCE_DIR}/firmware/logic/*.cpp
-    ${SPOONBOT_SOURCE_DIR}/core/protocol/*.cpp)
+    ${SPOONBOT_SOURCE_DIR}/protocol/*.cpp)
 
 add_executable(spoonbot-firmware
     avrplatform.cpp avrplatform.h
@@ -26,7 +26,7 @@ add_executable(spoonbot-firmware
     ${portable_sources})
 set_target_properties(spoonbot-firmware PROPERTIES SUFFIX ".elf")
 target_include_directories(spoonbot-firmware PRIVATE
-    ${SPOONBOT_SOURCE_DIR}/core
+    ${SPOONBOT_SOURCE_DIR}
     ${SPOONBOT_SOURCE_DIR}/firmware)
 target_compile_definitions(spoonbot-firmware PRIVATE F_CPU=16000000UL)
 target_compile_options(spoonbot-firmware PRIVATE

@@ -1,7 +1,7 @@
 #pragma once
 // Settings module: the calibration and limits of every joint, stored through
 // Platform::readSettings/writeSettings as one block with a magic, a version and a CRC
-// (layout in core/protocol/PROTOCOL.md). Blank or corrupt storage gives the defaults.
+// (layout in protocol/PROTOCOL.md). Blank or corrupt storage gives the defaults.
 
 #include "logic/platform.h"
 #include "protocol/messages.h"

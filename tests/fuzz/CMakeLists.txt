@@ -12,16 +12,16 @@ set(SPOONBOT_FUZZ_RUNS 200000 CACHE STRING "Executions of the bounded fuzz test"
 
 set(fuzz_sources
     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_framedecoder.cpp
-    ${PROJECT_SOURCE_DIR}/core/protocol/cobs.cpp
-    ${PROJECT_SOURCE_DIR}/core/protocol/crc16.cpp
-    ${PROJECT_SOURCE_DIR}/core/protocol/framedecoder.cpp
-    ${PROJECT_SOURCE_DIR}/core/protocol/frameencoder.cpp
-    ${PROJECT_SOURCE_DIR}/core/protocol/messages.cpp)
+    ${PROJECT_SOURCE_DIR}/protocol/cobs.cpp
+    ${PROJECT_SOURCE_DIR}/protocol/crc16.cpp
+    ${PROJECT_SOURCE_DIR}/protocol/framedecoder.cpp
+    ${PROJECT_SOURCE_DIR}/protocol/frameencoder.cpp
+    ${PROJECT_SOURCE_DIR}/protocol/messages.cpp)
 set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/framedecoder-fuzzer)
 add_custom_command(OUTPUT ${fuzzer}
     COMMAND ${SPOONBOT_CLANGXX} -std=c++17 -g -O1 -Wall -Wextra -Wpedantic
             -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -I${PROJECT_SOURCE_DIR}/core ${fuzz_sources} -o ${fuzzer}
+            -I${PROJECT_SOURCE_DIR} ${fuzz_sources} -o ${fuzzer}
     DEPENDS ${fuzz_sources}
     COMMENT "Building the libFuzzer decoder target with clang++"
     VERBATIM)

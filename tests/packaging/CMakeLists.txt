@@ -1,11 +1,11 @@
 # Firmware flashing (fake avrdude), the installed desktop files and the Debian package.
-spoonbot_add_qtest(NAME tst_firmwareflasher SOURCES tst_firmwareflasher.cpp fakeavrdude.h LIBS spoonbot_link)
+spoonbot_add_qtest(NAME tst_firmwareflasher SOURCES tst_firmwareflasher.cpp fakeavrdude.h LIBS spoonbot_flash)
 
 spoonbot_add_qtest(NAME tst_cli_flash SOURCES tst_cli_flash.cpp fakeavrdude.h LIBS Qt6::Core LABELS cli)
 target_compile_definitions(tst_cli_flash PRIVATE SPOONBOT_CLI_PATH="$<TARGET_FILE:spoonbot-cli>")
 add_dependencies(tst_cli_flash spoonbot-cli)
 
-spoonbot_add_qtest(NAME tst_packagefiles SOURCES tst_packagefiles.cpp LIBS spoonbot_link LABELS package)
+spoonbot_add_qtest(NAME tst_packagefiles SOURCES tst_packagefiles.cpp LIBS spoonbot_ports LABELS package)
 target_compile_definitions(tst_packagefiles PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     SPOONBOT_BINARY_DIR="${PROJECT_BINARY_DIR}"
                                                     SPOONBOT_VERSION="${PROJECT_VERSION}"

@@ -4,20 +4,20 @@
 #include "fakeavrdude.h"
 
 #include "common/testmain.h"
-#include "link/avrdudeoutput.h"
-#include "link/firmwareflasher.h"
+#include "flash/avrdudeoutput.h"
+#include "flash/firmwareflasher.h"
 
 #include <QtTest/QTest>
 
 #include <optional>
 
 using spoonbot::Status;
-using spoonbot::link::FirmwareFlasher;
-using spoonbot::link::FlashFailure;
-using spoonbot::link::FlashRequest;
+using spoonbot::flash::FirmwareFlasher;
+using spoonbot::flash::FlashFailure;
+using spoonbot::flash::FlashRequest;
 using spoonbot::test::FakeAvrdude;
 
-Q_DECLARE_METATYPE(spoonbot::link::FlashFailure)
+Q_DECLARE_METATYPE(spoonbot::flash::FlashFailure)
 
 namespace {
 
@@ -141,9 +141,9 @@ private slots:
         QFETCH(QString, stderrText);
         QFETCH(FlashFailure, failure);
         QFETCH(QString, advice);
-        const auto diagnosis = spoonbot::link::diagnoseAvrdude(exitCode, stderrText, QStringLiteral("/dev/ttyACM0"),
+        const auto diagnosis = spoonbot::flash::diagnoseAvrdude(exitCode, stderrText, QStringLiteral("/dev/ttyACM0"),
                                                                QStringLiteral("/x/fw.hex"));
-        QCOMPARE(spoonbot::link::flashFailureName(diagnosis.failure), spoonbot::link::flashFailureName(failure));
+        QCOMPARE(spoonbot::flash::flashFailureName(diagnosis.failure), spoonbot::flash::flashFailureName(failure));
         QVERIFY2(diagnosis.message.contains(advice), qPrintable(diagnosis.message));
         if (failure != FlashFailure::None)
             QVERIFY2(diagnosis.message.contains(QLatin1String("/dev/ttyACM0")) || failure == FlashFailure::FirmwareMissing,
@@ -178,7 +178,7 @@ private slots:
         const Outcome outcome = flash(requestFor(fake), fake.path());
         QVERIFY(outcome.status && !*outcome.status);
         QCOMPARE(outcome.finishedCount, 1);
-        QCOMPARE(spoonbot::link::flashFailureName(outcome.failure), spoonbot::link::flashFailureName(failure));
+        QCOMPARE(spoonbot::flash::flashFailureName(outcome.failure), spoonbot::flash::flashFailureName(failure));
         QVERIFY2(outcome.message().contains(fake.portPath()), qPrintable(outcome.message()));
         QCOMPARE(outcome.status->error().code, spoonbot::ErrorCode::Io);
     }
@@ -188,7 +188,7 @@ private slots:
         const FakeAvrdude fake({}, 0);
         const QTemporaryDir empty;
         const Outcome outcome = flash(requestFor(fake), empty.path().toLocal8Bit());
-        QCOMPARE(spoonbot::link::flashFailureName(outcome.failure), "tool_missing");
+        QCOMPARE(spoonbot::flash::flashFailureName(outcome.failure), "tool_missing");
         QVERIFY2(outcome.message().contains(QLatin1String("sudo apt install avrdude")), qPrintable(outcome.message()));
         QVERIFY(fake.arguments().isEmpty());
     }
@@ -223,7 +223,7 @@ private slots:
         request.hexPath = expand(hex);
         const Outcome outcome = flash(request, fake.path());
         QCOMPARE(outcome.finishedCount, 1);
-        QCOMPARE(spoonbot::link::flashFailureName(outcome.failure), spoonbot::link::flashFailureName(failure));
+        QCOMPARE(spoonbot::flash::flashFailureName(outcome.failure), spoonbot::flash::flashFailureName(failure));
         QVERIFY2(outcome.message().contains(expand(message)), qPrintable(outcome.message()));
         QVERIFY2(fake.arguments().isEmpty(), "avrdude must not run");
     }
@@ -234,7 +234,7 @@ private slots:
         FlashRequest request = requestFor(fake);
         request.timeoutMs = 300;
         const Outcome outcome = flash(request, fake.path());
-        QCOMPARE(spoonbot::link::flashFailureName(outcome.failure), "timed_out");
+        QCOMPARE(spoonbot::flash::flashFailureName(outcome.failure), "timed_out");
         QVERIFY2(outcome.message().contains(QLatin1String("within 0.3 s")), qPrintable(outcome.message()));
     }
 
@@ -243,7 +243,7 @@ private slots:
         const FakeAvrdude fake({}, 0, "exec sleep 60");
         const Outcome outcome = flash(requestFor(fake), fake.path(), [](FirmwareFlasher &flasher) { flasher.cancel(); });
         QCOMPARE(outcome.finishedCount, 1);
-        QCOMPARE(spoonbot::link::flashFailureName(outcome.failure), "cancelled");
+        QCOMPARE(spoonbot::flash::flashFailureName(outcome.failure), "cancelled");
     }
 
     void shippedFirmwareIsFoundInTheDataDirectories()

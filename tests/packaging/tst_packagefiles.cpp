@@ -4,7 +4,7 @@
 // the compiled one translates what the caregiver reads.
 
 #include "common/testmain.h"
-#include "link/portdiscovery.h"
+#include "ports/portdiscovery.h"
 
 #include <QDateTime>
 #include <QFile>
@@ -98,7 +98,7 @@ private slots:
         const QList<UsbMatch> matches = ruleMatches(readFile(kRulesPath));
         QVERIFY(std::any_of(matches.cbegin(), matches.cend(),
                             [&](const UsbMatch &m) { return m.vendor == vendor && m.product == product; }));
-        QVERIFY(spoonbot::link::isLikelyArduino(quint16(vendor), quint16(product)));
+        QVERIFY(spoonbot::ports::isLikelyArduino(quint16(vendor), quint16(product)));
     }
 
     void udevRuleMatchesNothingSpoonbotWouldNotOffer()
@@ -106,7 +106,7 @@ private slots:
         const QList<UsbMatch> matches = ruleMatches(readFile(kRulesPath));
         QCOMPARE(matches.size(), 7);
         for (const UsbMatch &m : matches)
-            QVERIFY2(spoonbot::link::isLikelyArduino(m.vendor, m.product),
+            QVERIFY2(spoonbot::ports::isLikelyArduino(m.vendor, m.product),
                      qPrintable(QStringLiteral("%1:%2").arg(m.vendor, 4, 16, QLatin1Char('0')).arg(m.product, 4, 16, QLatin1Char('0'))));
     }
 

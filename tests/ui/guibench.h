@@ -4,8 +4,8 @@
 // live in a temporary directory; QStandardPaths must be in test mode (initTestCase).
 
 #include "common/steppedrun.h"
-#include "link/simulatedrobot.h"
-#include "link/virtualtransport.h"
+#include "sim/simulatedrobot.h"
+#include "sim/virtualtransport.h"
 #include "mainwindow.h"
 #include "robot/robotconfig.h"
 #include "session/appcontext.h"
@@ -22,9 +22,9 @@ class GuiBench : public SteppedRun<GuiBench>
 {
 public:
     explicit GuiBench(const QString &profileDirectory)
-        : context([this](const QString &) { return std::make_unique<link::VirtualTransport>(robot); },
+        : context([this](const QString &) { return std::make_unique<sim::VirtualTransport>(robot); },
                   profileDirectory)
-        , robot(std::make_shared<link::SimulatedRobot>(context.config().source()))
+        , robot(std::make_shared<sim::SimulatedRobot>(context.config().source()))
     {
         context.link().setClock([this] { return static_cast<qint64>(robot->nowMs()); });
     }
@@ -46,7 +46,7 @@ public:
 
     session::AppContext context;
     //! Follows the context's robot model, as the application's simulated robot does.
-    std::shared_ptr<link::SimulatedRobot> robot;
+    std::shared_ptr<sim::SimulatedRobot> robot;
     std::unique_ptr<MainWindow> window;
 
 private:

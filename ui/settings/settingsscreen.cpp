@@ -1,6 +1,6 @@
 #include "settings/settingsscreen.h"
 
-#include "link/portdiscovery.h"
+#include "ports/portdiscovery.h"
 #include "messageline.h"
 #include "plainwords.h"
 #include "robot/robotconfig.h"
@@ -42,7 +42,7 @@ QString SettingsScreen::robotFilePath()
 
 QString SettingsScreen::savedPortName()
 {
-    return QSettings().value(QLatin1String(kPortSettingKey), link::defaultPortName()).toString();
+    return QSettings().value(QLatin1String(kPortSettingKey), ports::defaultPortName()).toString();
 }
 
 QWidget *SettingsScreen::buildConnection()
@@ -72,7 +72,7 @@ QWidget *SettingsScreen::buildConnection()
     connect(connectButton, &QPushButton::clicked, this, &SettingsScreen::connectChosen);
     connect(disconnectButton, &QPushButton::clicked, &m_context.link(), &link::RobotLink::disconnectFrom);
     connect(m_flashButton, &QPushButton::clicked, this, &SettingsScreen::flashChosen);
-    connect(&m_flasher, &link::FirmwareFlasher::finished, this, [this](const Status &status) {
+    connect(&m_flasher, &flash::FirmwareFlasher::finished, this, [this](const Status &status) {
         m_flashButton->setEnabled(true);
         if (status)
             m_message->say(tr("Firmware written. Press Connect."));
@@ -119,7 +119,7 @@ void SettingsScreen::rescan()
 {
     const QString saved = savedPortName();
     m_port->clear();
-    for (const link::PortEntry &entry : link::discoverPorts())
+    for (const ports::PortEntry &entry : ports::discoverPorts())
         m_port->addItem(entry.displayName, entry.portName);
     const int index = m_port->findData(saved);
     if (index >= 0)
@@ -137,14 +137,14 @@ QString SettingsScreen::chosenPort() const
 void SettingsScreen::flashChosen()
 {
     const QString port = chosenPort();
-    if (port == QLatin1String(link::kSimulatedPortName)) {
+    if (port == QLatin1String(ports::kSimulatedPortName)) {
         m_message->say(tr("The simulated robot needs no firmware: choose the Arduino's port."));
         return;
     }
     m_context.link().disconnectFrom(); // avrdude needs the port to itself
     m_flashButton->setEnabled(false);
     m_message->say(tr("Writing the firmware to %1…").arg(port));
-    m_flasher.start(link::FlashRequest{port, link::FirmwareFlasher::shippedFirmwarePath()});
+    m_flasher.start(flash::FlashRequest{port, flash::FirmwareFlasher::shippedFirmwarePath()});
 }
 
 void SettingsScreen::connectChosen()

@@ -3,7 +3,7 @@
 // the default when no Arduino is plugged in), and the robot configuration (DH table, joint
 // limits, servo calibration) with validation, persisted, and a way back to the built-in defaults.
 
-#include "link/firmwareflasher.h"
+#include "flash/firmwareflasher.h"
 #include "session/appcontext.h"
 
 #include <QWidget>
@@ -63,7 +63,7 @@ private:
     ModelTable *m_table = nullptr;
     MessageLine *m_message = nullptr;
     QPushButton *m_flashButton = nullptr;
-    link::FirmwareFlasher m_flasher;
+    flash::FirmwareFlasher m_flasher;
     bool m_connecting = false; //!< the link was Connecting: its next Ready is the connection made
 };
 

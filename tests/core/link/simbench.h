@@ -5,8 +5,8 @@
 
 #include "common/steppedrun.h"
 #include "link/robotlink.h"
-#include "link/simulatedrobot.h"
-#include "link/virtualtransport.h"
+#include "sim/simulatedrobot.h"
+#include "sim/virtualtransport.h"
 #include "robot/robotconfig.h"
 
 #include <QCoreApplication>
@@ -25,7 +25,7 @@ public:
     explicit SimBench(Wrapper wrapper = {})
         : m_wrapper(std::move(wrapper)),
           link([this](const QString &) -> std::unique_ptr<link::Transport> {
-              auto port = std::make_unique<link::VirtualTransport>(robot);
+              auto port = std::make_unique<sim::VirtualTransport>(robot);
               return m_wrapper ? m_wrapper(std::move(port)) : std::move(port);
           })
     {
@@ -41,7 +41,7 @@ public:
     std::function<void()> everyMs; //!< e.g. a fault injector's pump
 
     RobotModel model = defaultRobotModel();
-    std::shared_ptr<link::SimulatedRobot> robot = std::make_shared<link::SimulatedRobot>(model);
+    std::shared_ptr<sim::SimulatedRobot> robot = std::make_shared<sim::SimulatedRobot>(model);
 
 private:
     friend class SteppedRun<SimBench>;

@@ -17,6 +17,7 @@
 
 using namespace spoonbot;
 using namespace spoonbot::link;
+using namespace spoonbot::sim;
 using spoonbot::test::FaultRates;
 using spoonbot::test::FaultyTransport;
 using spoonbot::test::plannedMove;

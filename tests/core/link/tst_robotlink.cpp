@@ -8,12 +8,13 @@
 
 #include "link/fixedpoint.h"
 #include "link/linkconstants.h"
-#include "link/portdiscovery.h"
+#include "ports/portdiscovery.h"
 
 #include <QSignalSpy>
 
 using namespace spoonbot;
 using namespace spoonbot::link;
+using namespace spoonbot::ports;
 using spoonbot::test::plannedMove;
 using spoonbot::test::SimBench;
 

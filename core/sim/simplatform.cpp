@@ -1,8 +1,8 @@
-#include "link/simplatform.h"
+#include "sim/simplatform.h"
 
 #include <algorithm>
 
-namespace spoonbot::link {
+namespace spoonbot::sim {
 
 bool SimPlatform::send(const std::uint8_t *data, std::uint16_t length)
 {
@@ -69,4 +69,4 @@ std::array<std::uint8_t, SimPlatform::kEepromBytes> SimPlatform::blankEeprom()
     return eeprom;
 }
 
-} // namespace spoonbot::link
+} // namespace spoonbot::sim

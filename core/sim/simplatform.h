@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <deque>
 
-namespace spoonbot::link {
+namespace spoonbot::sim {
 
 class SimPlatform final : public fw::Platform
 {
@@ -46,4 +46,4 @@ private:
     static std::array<std::uint8_t, kEepromBytes> blankEeprom();
 };
 
-} // namespace spoonbot::link
+} // namespace spoonbot::sim

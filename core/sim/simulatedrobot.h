@@ -6,9 +6,9 @@
 // faster than real time).
 
 #include "common/types.h"
-#include "link/imusynth.h"
-#include "link/servomodel.h"
-#include "link/simplatform.h"
+#include "sim/imusynth.h"
+#include "sim/servomodel.h"
+#include "sim/simplatform.h"
 #include "logic/controller.h"
 #include "robot/modelsnapshot.h"
 
@@ -21,7 +21,7 @@
 #include <deque>
 #include <memory>
 
-namespace spoonbot::link {
+namespace spoonbot::sim {
 
 //! Bytes a 115200-baud 8N1 UART moves per millisecond.
 inline constexpr double kUartBytesPerMs = 115200.0 / 10.0 / 1000.0;
@@ -97,4 +97,4 @@ private:
     qint64 m_wallBaseMs = 0;           //!< [ms] emulated time when real time started
 };
 
-} // namespace spoonbot::link
+} // namespace spoonbot::sim

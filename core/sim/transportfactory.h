@@ -5,9 +5,9 @@
 #include "link/transport.h"
 #include "robot/modelsnapshot.h"
 
-namespace spoonbot::link {
+namespace spoonbot::sim {
 
 //! Serial ports by name or path; "sim" → a real-time SimulatedRobot that follows `model`.
-TransportFactory defaultTransportFactory(ModelSource model);
+link::TransportFactory defaultTransportFactory(ModelSource model);
 
-} // namespace spoonbot::link
+} // namespace spoonbot::sim

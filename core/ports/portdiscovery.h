@@ -6,7 +6,7 @@
 #include <QList>
 #include <QString>
 
-namespace spoonbot::link {
+namespace spoonbot::ports {
 
 //! Port name that selects the in-process simulated robot.
 inline constexpr char kSimulatedPortName[] = "sim";
@@ -35,4 +35,4 @@ QList<PortEntry> discoverPorts();
 //! The first likely Arduino, or the simulated robot when there is none.
 QString defaultPortName();
 
-} // namespace spoonbot::link
+} // namespace spoonbot::ports

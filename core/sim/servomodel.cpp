@@ -1,9 +1,9 @@
-#include "link/servomodel.h"
+#include "sim/servomodel.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace spoonbot::link {
+namespace spoonbot::sim {
 
 void ServoModel::step(double targetDeg, double dtS)
 {
@@ -12,4 +12,4 @@ void ServoModel::step(double targetDeg, double dtS)
     m_angleDeg += std::clamp(lagStepDeg, -maxStepDeg, maxStepDeg);
 }
 
-} // namespace spoonbot::link
+} // namespace spoonbot::sim

@@ -4,7 +4,7 @@
 
 #include <QString>
 
-namespace spoonbot::link {
+namespace spoonbot::flash {
 
 //! Why flashing the firmware failed; a UI can show the matching help.
 enum class FlashFailure {
@@ -37,4 +37,4 @@ struct AvrdudeDiagnosis
 AvrdudeDiagnosis diagnoseAvrdude(int exitCode, const QString &stderrText, const QString &portPath,
                                  const QString &hexPath);
 
-} // namespace spoonbot::link
+} // namespace spoonbot::flash

@@ -1,11 +1,11 @@
-#include "link/virtualtransport.h"
+#include "sim/virtualtransport.h"
 
-#include "link/simulatedrobot.h"
+#include "sim/simulatedrobot.h"
 
-namespace spoonbot::link {
+namespace spoonbot::sim {
 
 VirtualTransport::VirtualTransport(std::shared_ptr<SimulatedRobot> robot, QObject *parent)
-    : Transport(parent), m_robot(std::move(robot))
+    : link::Transport(parent), m_robot(std::move(robot))
 {
 }
 
@@ -14,10 +14,10 @@ VirtualTransport::~VirtualTransport()
     close();
 }
 
-bool VirtualTransport::open(TransportFailure &, QString &)
+bool VirtualTransport::open(link::TransportFailure &, QString &)
 {
     close();
-    m_fromRobot = connect(m_robot.get(), &SimulatedRobot::bytesToHost, this, &Transport::bytesReceived,
+    m_fromRobot = connect(m_robot.get(), &SimulatedRobot::bytesToHost, this, &link::Transport::bytesReceived,
                           Qt::QueuedConnection);
     m_robot->powerOn();
     m_open = true;
@@ -38,4 +38,4 @@ void VirtualTransport::write(const QByteArray &bytes)
         m_robot.get(), [robot = m_robot, bytes] { robot->receiveFromHost(bytes); }, Qt::QueuedConnection);
 }
 
-} // namespace spoonbot::link
+} // namespace spoonbot::sim

@@ -6,14 +6,14 @@
 // message that says what to do. Never blocks: output() and finished() report.
 
 #include "common/error.h"
-#include "link/avrdudeoutput.h"
+#include "flash/avrdudeoutput.h"
 
 #include <QObject>
 #include <QProcess>
 #include <QStringList>
 #include <QTimer>
 
-namespace spoonbot::link {
+namespace spoonbot::flash {
 
 //! Longest avrdude run before it is stopped [ms]; a Mega flashes in ~10 s, and avrdude gives
 //! up on a silent board after ~10 attempts of ~1 s.
@@ -79,4 +79,4 @@ private:
     int m_timeoutMs = kFlashTimeoutMs; //!< [ms]
 };
 
-} // namespace spoonbot::link
+} // namespace spoonbot::flash

@@ -1,8 +1,8 @@
-#include "link/imusynth.h"
+#include "sim/imusynth.h"
 
 #include "common/gravity.h"
 
-namespace spoonbot::link {
+namespace spoonbot::sim {
 
 void ImuSynth::update(const JointVector &qDeg, double dtS)
 {
@@ -21,4 +21,4 @@ void ImuSynth::update(const JointVector &qDeg, double dtS)
     m_accelMg = f_tool_mmS2 * (1000.0 / gravityMmS2);
 }
 
-} // namespace spoonbot::link
+} // namespace spoonbot::sim

@@ -1,11 +1,11 @@
-#include "link/portdiscovery.h"
+#include "ports/portdiscovery.h"
 
 #include <QCoreApplication>
 #include <QSerialPortInfo>
 
 #include <algorithm>
 
-namespace spoonbot::link {
+namespace spoonbot::ports {
 
 namespace {
 
@@ -77,4 +77,4 @@ QString defaultPortName()
     return discoverPorts().first().portName;
 }
 
-} // namespace spoonbot::link
+} // namespace spoonbot::ports

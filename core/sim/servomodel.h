@@ -2,7 +2,7 @@
 // A hobby servo as the simulated robot sees it: the horn follows the commanded angle with
 // a first-order lag, never faster than the servo's no-load speed. No Qt.
 
-namespace spoonbot::link {
+namespace spoonbot::sim {
 
 //! First-order lag of a loaded hobby servo [s]: a 10 deg step is 63 % done after ~2.5 servo
 //! periods, close to what a 15 kg·cm servo under a spoon arm shows on video.
@@ -25,4 +25,4 @@ private:
     double m_angleDeg = 0.0; //!< [deg]
 };
 
-} // namespace spoonbot::link
+} // namespace spoonbot::sim

@@ -9,18 +9,18 @@
 
 #include <memory>
 
-namespace spoonbot::link {
+namespace spoonbot::sim {
 
 class SimulatedRobot;
 
-class VirtualTransport : public Transport
+class VirtualTransport : public link::Transport
 {
     Q_OBJECT
 public:
     explicit VirtualTransport(std::shared_ptr<SimulatedRobot> robot, QObject *parent = nullptr);
     ~VirtualTransport() override;
 
-    bool open(TransportFailure &failure, QString &message) override;
+    bool open(link::TransportFailure &failure, QString &message) override;
     void close() override;
     bool isOpen() const override { return m_open; }
     void write(const QByteArray &bytes) override;
@@ -31,4 +31,4 @@ private:
     bool m_open = false;
 };
 
-} // namespace spoonbot::link
+} // namespace spoonbot::sim

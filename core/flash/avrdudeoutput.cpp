@@ -1,9 +1,9 @@
-#include "link/avrdudeoutput.h"
+#include "flash/avrdudeoutput.h"
 
 #include <QRegularExpression>
 #include <QStringList>
 
-namespace spoonbot::link {
+namespace spoonbot::flash {
 
 namespace {
 
@@ -109,4 +109,4 @@ AvrdudeDiagnosis diagnoseAvrdude(int exitCode, const QString &stderrText, const 
             QStringLiteral("avrdude failed with exit code %1 on %2: %3").arg(exitCode).arg(portPath, lastLine(err))};
 }
 
-} // namespace spoonbot::link
+} // namespace spoonbot::flash

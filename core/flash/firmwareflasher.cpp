@@ -1,6 +1,6 @@
-#include "link/firmwareflasher.h"
+#include "flash/firmwareflasher.h"
 
-#include "link/portdiscovery.h"
+#include "ports/portdiscovery.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -8,7 +8,7 @@
 #include <QFileInfo>
 #include <QStandardPaths>
 
-namespace spoonbot::link {
+namespace spoonbot::flash {
 
 namespace {
 
@@ -103,7 +103,7 @@ Status FirmwareFlasher::check(const FlashRequest &request, QString *avrdudePath)
         m_lastFailure = FlashFailure::InvalidRequest;
         return Error{ErrorCode::InvalidArgument, "no port given to flash"};
     }
-    if (isSimulatedPort(request.port)) {
+    if (ports::isSimulatedPort(request.port)) {
         m_lastFailure = FlashFailure::InvalidRequest;
         return Error{ErrorCode::InvalidArgument,
                      "the simulated robot runs the firmware's logic inside spoonbot; there is nothing to flash"};
@@ -211,4 +211,4 @@ void FirmwareFlasher::onProcessFinished(int exitCode, QProcess::ExitStatus exitS
     emit finished(Done{});
 }
 
-} // namespace spoonbot::link
+} // namespace spoonbot::flash

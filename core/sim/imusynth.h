@@ -12,7 +12,7 @@
 
 #include <array>
 
-namespace spoonbot::link {
+namespace spoonbot::sim {
 
 class ImuSynth
 {
@@ -32,4 +32,4 @@ private:
     Eigen::Vector3d m_accelMg = Eigen::Vector3d::Zero();
 };
 
-} // namespace spoonbot::link
+} // namespace spoonbot::sim

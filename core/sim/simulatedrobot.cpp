@@ -1,11 +1,11 @@
-#include "link/simulatedrobot.h"
+#include "sim/simulatedrobot.h"
 
 #include "link/fixedpoint.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace spoonbot::link {
+namespace spoonbot::sim {
 
 namespace {
 
@@ -149,4 +149,4 @@ double SimulatedRobot::pulseToDeg(int joint, std::uint16_t halfUs) const
     return (halfUs / 2.0 - servo.zeroPulseUs) / (servo.usPerDeg * servo.direction);
 }
 
-} // namespace spoonbot::link
+} // namespace spoonbot::sim
