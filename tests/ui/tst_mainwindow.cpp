@@ -173,28 +173,39 @@ private slots:
         QVERIFY(maxDistanceDeg(bench.robot->actualDeg(), held) < 0.01); // clearing does not move it
     }
 
+    void feedSaysWhyWhenUntaught_data()
+    {
+        QTest::addColumn<bool>("withProfile");
+        QTest::addColumn<QString>("reason");
+        QTest::newRow("untaught profile") << true << "Not taught yet: home, bowl 1, mouth. Teach it on the Teach screen.";
+        QTest::newRow("no profile") << false << "Choose or create a user profile on the Teach screen.";
+    }
     void feedSaysWhyWhenUntaught()
     {
+        QFETCH(bool, withProfile);
+        QFETCH(QString, reason);
         QTemporaryDir dir;
         test::GuiBench bench(dir.path());
-        QVERIFY(bench.context.profiles().create(QStringLiteral("Ben")).ok());
+        if (withProfile)
+            QVERIFY(bench.context.profiles().create(QStringLiteral("Ben")).ok());
         QVERIFY(bench.showWindow());
         CaregiverScreen *screen = bench.window->caregiver();
         QCOMPARE(screen->reasonLabel()->text(),
                  QStringLiteral("The robot is not connected. Choose it on the Settings screen."));
         QVERIFY(bench.connect());
         QVERIFY(!screen->feedButton()->isEnabled());
-        QCOMPARE(screen->reasonLabel()->text(),
-                 QStringLiteral("Not taught yet: home, bowl 1, mouth. Teach it on the Teach screen."));
-        QCOMPARE(screen->bowlButton(0)->text(), QStringLiteral("Bowl 1\n(not taught)"));
-        QTest::mouseClick(screen->bowlButton(2), Qt::LeftButton);
-        QCOMPARE(screen->reasonLabel()->text(),
-                 QStringLiteral("Not taught yet: home, bowl 3, mouth. Teach it on the Teach screen."));
+        QCOMPARE(screen->reasonLabel()->text(), reason);
         QTest::mouseClick(screen->feedButton(), Qt::LeftButton);
         QTest::keyClick(screen, Qt::Key_Space);
         bench.run(100);
         QCOMPARE(bench.context.session().state(), session::SessionState::Ready);
         QCOMPARE(bench.context.link().state(), link::LinkState::Ready); // nothing was sent
+        if (!withProfile)
+            return;
+        QCOMPARE(screen->bowlButton(0)->text(), QStringLiteral("Bowl 1\n(not taught)"));
+        QTest::mouseClick(screen->bowlButton(2), Qt::LeftButton);
+        QCOMPARE(screen->reasonLabel()->text(),
+                 QStringLiteral("Not taught yet: home, bowl 3, mouth. Teach it on the Teach screen."));
     }
 
     void engineeringRunShowsMeasuredTelemetry()

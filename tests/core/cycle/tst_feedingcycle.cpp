@@ -1,5 +1,6 @@
 // The example feeding cycle end to end: level while carrying, spill and approach speed
-// within their settings, no limit violation, continuous joins; dwell 0 splits the plan.
+// within their settings, no limit violation, continuous joins; dwell 0 splits the plan; a
+// tilted taught pose is levelled.
 
 #include "common/testmain.h"
 #include "cycle/feedingcycle.h"
@@ -8,6 +9,8 @@
 #include "robot/robotconfig.h"
 
 #include <QtTest/QTest>
+
+#include <cmath>
 
 using namespace spoonbot;
 
@@ -112,6 +115,44 @@ private slots:
         const JointState atMouth = plan->plan.at(plan->plan.durationS());
         QVERIFY((plan->afterContinue->at(0.0).q - atMouth.q).cwiseAbs().maxCoeff() < 1e-12);
         QVERIFY((plan->afterContinue->at(1e9).q - model.homeDeg).cwiseAbs().maxCoeff() < 1e-9);
+    }
+
+    // Taught with the spoon tilted: the cycle re-solves bowl and mouth level, tip kept.
+    void tiltedTaughtPosesAreLevelled_data()
+    {
+        QTest::addColumn<double>("bowlTiltDeg");
+        QTest::addColumn<double>("mouthTiltDeg");
+        QTest::newRow("bowl tilted up") << 12.0 << 0.0;
+        QTest::newRow("mouth tilted down") << 0.0 << -12.0;
+        QTest::newRow("both tilted") << -8.0 << 8.0;
+    }
+    void tiltedTaughtPosesAreLevelled()
+    {
+        QFETCH(double, bowlTiltDeg);
+        QFETCH(double, mouthTiltDeg);
+        PosesFile file = example();
+        // Joint 5 pitches the spoon down as it grows.
+        (*file.poses.bowls[0].above.jointsDeg)[4] -= bowlTiltDeg;
+        (*file.poses.mouth.jointsDeg)[4] -= mouthTiltDeg;
+        const RobotModel model = defaultRobotModel();
+        const FkSolverDh fk(model);
+        const SpoonPose bowlTaught = fk.jntToSpoon(*file.poses.bowls[0].above.jointsDeg);
+        const SpoonPose mouthTaught = fk.jntToSpoon(*file.poses.mouth.jointsDeg);
+        QVERIFY2(std::abs(bowlTaught.pitchDeg - bowlTiltDeg) < 0.01, qPrintable(QString::number(bowlTaught.pitchDeg)));
+        QVERIFY2(std::abs(mouthTaught.pitchDeg - mouthTiltDeg) < 0.01, qPrintable(QString::number(mouthTaught.pitchDeg)));
+
+        FeedingCyclePlanner planner(model);
+        const Result<FeedingPlan> plan = planner.plan(file.poses, file.parameters);
+        QVERIFY2(plan.ok(), plan.error().message.c_str());
+        const std::vector<PhaseSpan> phases = plan->plan.phases();
+        QCOMPARE(phases[1].phase, std::string("dip"));
+        QCOMPARE(phases[6].phase, std::string("dwell"));
+        const SpoonPose atBowl = fk.jntToSpoon(plan->plan.at(phases[1].startS).q);
+        const SpoonPose atMouth = fk.jntToSpoon(plan->plan.at(phases[6].startS).q);
+        QVERIFY2(std::abs(atBowl.pitchDeg) < 1e-6, qPrintable(QString::number(atBowl.pitchDeg)));
+        QVERIFY2(std::abs(atMouth.pitchDeg) < 1e-6, qPrintable(QString::number(atMouth.pitchDeg)));
+        QVERIFY((atBowl.tipMm - bowlTaught.tipMm).norm() < 1e-6);
+        QVERIFY((atMouth.tipMm - mouthTaught.tipMm).norm() < 1e-6);
     }
 
     void badCyclesAreRefused_data()

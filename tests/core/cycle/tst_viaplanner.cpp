@@ -39,17 +39,20 @@ double largestJump(const JointState &a, const JointState &b, int order)
     return order == 1 ? (a.v - b.v).cwiseAbs().maxCoeff() : (a.a - b.a).cwiseAbs().maxCoeff();
 }
 
-//! Independent dense check: every 1 ms of the plan within the limits (plus rounding).
+//! Independent dense check: every 1 ms of the plan within the limits (plus rounding), jerk
+//! too where the segment's profile keeps it finite.
 void expectWithinLimits(const JointPlan &plan, const std::array<JointLimits, kJointCount> &limits)
 {
     const double stepS = 1e-3;
     for (double t = 0.0; t <= plan.durationS(); t += stepS) {
         const JointState s = plan.at(t);
+        const bool jerkBounded = boundedRates(plan.segments()[std::size_t(plan.segmentIndexAt(t))].motion) == 3;
         for (int j = 0; j < kJointCount; ++j) {
             const JointLimits &l = limits[static_cast<std::size_t>(j)];
             QVERIFY2(s.q[j] >= l.minDeg - 1e-9 && s.q[j] <= l.maxDeg + 1e-9, qPrintable(QString("joint %1 q %2 at %3").arg(j + 1).arg(s.q[j]).arg(t)));
             QVERIFY(std::abs(s.v[j]) <= l.maxVelocityDegS * (1 + 1e-6));
             QVERIFY(std::abs(s.a[j]) <= l.maxAccelDegS2 * (1 + 1e-6));
+            QVERIFY(!jerkBounded || std::abs(s.j[j]) <= l.maxJerkDegS3 * (1 + 1e-6));
         }
     }
 }

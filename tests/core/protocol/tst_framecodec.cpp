@@ -227,6 +227,35 @@ private slots:
         QCOMPARE(after[0].seq, uint8_t(9));
     }
 
+    // The last code byte claims one byte more than is left. The buffer still holds that byte
+    // from the frame before: a decoder that reads it would accept a frame that never came.
+    void lastBlockOneByteShortIsAFramingError()
+    {
+        const std::vector<uint8_t> valid = encode(MsgType::Setpoints, 7, setpointsBody(3, 2, 500));
+        QVERIFY(valid.end()[-2] != 0x7D && valid.end()[-3] != 0x7D); // no escape cut in half
+        std::vector<uint8_t> oneShort(valid.begin(), valid.end() - 2);
+        oneShort.push_back(0);
+        proto::FrameDecoder decoder;
+        QVERIFY(decodeAll(decoder, valid).at(0).ok);
+        const auto results = decodeAll(decoder, oneShort);
+        QCOMPARE(int(results.size()), 1);
+        QVERIFY(!results[0].ok);
+        QCOMPARE(results[0].error, Code::FrameCobs);
+        QCOMPARE(int(decoder.framingErrors()), 1);
+        QCOMPARE(int(decoder.crcErrors()), 0);
+    }
+
+    void cobsDecodesNoFurtherThanTheLength()
+    {
+        std::vector<uint8_t> stale{0x03, 0x11, 0x22, 0x01};
+        QCOMPARE(int(proto::cobsDecodeInPlace(stale.data(), 2)), -1);
+        const std::vector<uint8_t> twoBlocks{0x02, 0x11, 0x03, 0x22, 0x33};
+        std::vector<uint8_t> cut = twoBlocks;
+        QCOMPARE(int(proto::cobsDecodeInPlace(cut.data(), 4)), -1);
+        std::vector<uint8_t> whole = twoBlocks;
+        QCOMPARE(int(proto::cobsDecodeInPlace(whole.data(), 5)), 4); // 11 00 22 33
+    }
+
     void decoderRejectsGarbageProperty()
     {
         std::mt19937 rng(propertySeed());

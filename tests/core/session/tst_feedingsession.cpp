@@ -93,7 +93,9 @@ private slots:
         FeedingSession session(bench.link, bench.model);
         QVERIFY(session.feedBlockedReason(0).contains(QStringLiteral("not connected")));
         QVERIFY(bench.connect());
-        QVERIFY(session.feedBlockedReason(0).contains(QStringLiteral("profile")));
+        QCOMPARE(session.feedBlockedReason(0), QStringLiteral("Choose or create a user profile on the Teach screen."));
+        QCOMPARE(session.feed(0).error().code, ErrorCode::Infeasible);
+        QCOMPARE(bench.link.state(), link::LinkState::Ready); // nothing was sent
 
         UserProfile profile = test::taughtProfile();
         profile.mouthDeg.reset();
