@@ -37,3 +37,9 @@ endif()
 if(SPOONBOT_BUILD_BENCHMARKS)
     add_subdirectory(bench)
 endif()
+
+# Mutation testing (tests/mutation/README.md): an hour or more, so neither in `all` nor a
+# ctest test; `cmake --build build --target mutation` runs every mutant of the list.
+add_custom_target(mutation
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/mutation/run.sh --work ${CMAKE_BINARY_DIR}/mutation
+    USES_TERMINAL VERBATIM)
