@@ -8,7 +8,7 @@
 namespace proto {
 
 //! Ok when `first == expected`; SeqReplay when `first` is behind `expected` (modular, by
-//! less than half the range); SeqGap when it is ahead.
+//! at most half the range: exactly half counts as behind); SeqGap when it is ahead.
 Code checkSequence(uint16_t expected, uint16_t first);
 
 } // namespace proto

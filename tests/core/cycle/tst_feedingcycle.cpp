@@ -117,6 +117,33 @@ private slots:
         QVERIFY((plan->afterContinue->at(1e9).q - model.homeDeg).cwiseAbs().maxCoeff() < 1e-9);
     }
 
+    // The straight lines go where the poses file says: down into the food, forward along the
+    // spoon's heading, up again; the approach ends at the mouth, coming along the heading.
+    void linesFollowTheSpoonsHeading()
+    {
+        const PosesFile file = example();
+        const RobotModel model = defaultRobotModel();
+        const FkSolverDh fk(model);
+        FeedingCyclePlanner planner(model);
+        const Result<FeedingPlan> plan = planner.plan(file.poses, file.parameters);
+        QVERIFY2(plan.ok(), plan.error().message.c_str());
+        const std::vector<PhaseSpan> phases = plan->plan.phases();
+        const auto tipAt = [&](double tS) { return fk.jntToSpoon(plan->plan.at(tS).q); };
+        const auto headingOf = [](const SpoonPose &pose) {
+            Eigen::Vector3d forward = pose.T_base_tool.linear().col(0);
+            forward.z() = 0.0;
+            return Eigen::Vector3d(forward.normalized());
+        };
+        const SpoonPose above = tipAt(phases[1].startS);
+        const Eigen::Vector3d down(0.0, 0.0, -20.0);
+        const Eigen::Vector3d scoopEndMm = above.tipMm + down + 15.0 * headingOf(above);
+        QVERIFY((tipAt(phases[2].startS).tipMm - (above.tipMm + down)).norm() < 1e-6);
+        QVERIFY((tipAt(phases[3].startS).tipMm - scoopEndMm).norm() < 1e-6);
+        QVERIFY((tipAt(phases[4].startS).tipMm - (scoopEndMm - down)).norm() < 1e-6);
+        const SpoonPose mouth = tipAt(phases[6].startS);
+        QVERIFY((tipAt(phases[5].startS).tipMm - (mouth.tipMm - 30.0 * headingOf(mouth))).norm() < 1e-6);
+    }
+
     // Taught with the spoon tilted: the cycle re-solves bowl and mouth level, tip kept.
     void tiltedTaughtPosesAreLevelled_data()
     {

@@ -326,6 +326,8 @@ private slots:
         QTest::newRow("in order across the wrap") << 65535 << 65535 << Code::Ok;
         QTest::newRow("replay across the wrap") << 3 << 65530 << Code::SeqReplay;
         QTest::newRow("gap across the wrap") << 65530 << 3 << Code::SeqGap;
+        QTest::newRow("half the range is behind") << 10 << 10 + 0x8000 << Code::SeqReplay;
+        QTest::newRow("just under half is ahead") << 10 << 10 + 0x7FFF << Code::SeqGap;
     }
 
     void sequenceCheck()

@@ -113,6 +113,21 @@ private slots:
         QVERIFY2(tr.error().message.find(bad.mentions) != std::string::npos, tr.error().message.c_str());
     }
 
+    // Refusals start just outside: a move may start and end exactly on its position limits.
+    void positionLimitsThemselvesAreAllowed()
+    {
+        TrajectoryInput in = paperInput(*parseProfile("quintic"));
+        for (int j = 0; j < kJointCount; ++j) {
+            in.startDeg[j] = in.limits[static_cast<std::size_t>(j)].minDeg;
+            in.goalDeg[j] = in.limits[static_cast<std::size_t>(j)].maxDeg;
+        }
+        const Result<Trajectory> up = planTrajectory(in);
+        QVERIFY2(up.ok(), up.ok() ? "" : up.error().message.c_str());
+        std::swap(in.startDeg, in.goalDeg);
+        const Result<Trajectory> down = planTrajectory(in);
+        QVERIFY2(down.ok(), down.ok() ? "" : down.error().message.c_str());
+    }
+
     // Closed forms: LSPB T = D/V + V/A; S-curve (V J >= A^2, cruise reached) T = D/V + V/A + A/J;
     // cycloidal T = max(2 D / V, sqrt(2 pi D / A), cbrt(4 pi^2 D / J)).
     void shortestDurationMatchesClosedForm_data()
