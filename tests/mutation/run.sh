@@ -107,10 +107,20 @@ build="$src/build"
 logs="$work/logs"
 mkdir -p "$work" "$logs"
 echo "copying $source_dir to $src"
-mkdir -p "$src"
-# tar keeps the time stamps, so a copy made before builds incrementally. An interrupted run
-# may have left a mutant's object behind: every file a mutant touches is built again.
-tar -C "$source_dir" --exclude=./build --exclude='./build-*' --exclude=./.git -cf - . | tar -C "$src" -xf -
+# Only files whose content differs are copied (and so get a new time stamp): a copy made
+# before builds incrementally, and a file edited since is always rebuilt.
+incoming="$work/incoming"
+rm -rf "$incoming"
+mkdir -p "$incoming" "$src"
+tar -C "$source_dir" --exclude=./build --exclude='./build-*' --exclude=./.git -cf - . | tar -C "$incoming" -xf -
+(cd "$incoming" && find . -type f) | while read -r f; do
+    if ! cmp -s "$incoming/$f" "$src/$f"; then
+        mkdir -p "$(dirname "$src/$f")"
+        cp "$incoming/$f" "$src/$f"
+    fi
+done
+rm -rf "$incoming"
+# An interrupted run may have left a mutant's object behind: every mutated file is rebuilt.
 for f in "${files[@]}"; do touch "$src/$f"; done
 echo "configuring and building the scratch copy (log: $logs/baseline-build.log)"
 (cd "$src" && cmake --preset ci && cmake --build --preset ci -j "$jobs") >"$logs/baseline-build.log" 2>&1 \

@@ -2,8 +2,10 @@
 // within their settings, no limit violation, continuous joins; dwell 0 splits the plan; a
 // tilted taught pose is levelled.
 
+#include "common/gravity.h"
 #include "common/testmain.h"
 #include "cycle/feedingcycle.h"
+#include "cycle/motionpeaks.h"
 #include "cycle/planmetrics.h"
 #include "cycle/posesfile.h"
 #include "robot/robotconfig.h"
@@ -115,6 +117,70 @@ private slots:
         const JointState atMouth = plan->plan.at(plan->plan.durationS());
         QVERIFY((plan->afterContinue->at(0.0).q - atMouth.q).cwiseAbs().maxCoeff() < 1e-12);
         QVERIFY((plan->afterContinue->at(1e9).q - model.homeDeg).cwiseAbs().maxCoeff() < 1e-9);
+    }
+
+    // Every joint leg keeps the preset's share of each joint rate limit. A short leg (home
+    // next to the bowl) is timed by jerk, a long one by velocity and acceleration.
+    void jointLegsKeepThePresetsShareOfTheLimits_data()
+    {
+        QTest::addColumn<QString>("preset");
+        QTest::addColumn<double>("homeJoint1Deg");
+        for (const char *preset : {"gentle", "normal", "fast"}) {
+            QTest::addRow("%s, example home", preset) << preset << 90.0;
+            QTest::addRow("%s, home next to the bowl", preset) << preset << 58.0;
+        }
+    }
+    void jointLegsKeepThePresetsShareOfTheLimits()
+    {
+        QFETCH(QString, preset);
+        QFETCH(double, homeJoint1Deg);
+        PosesFile file = example();
+        file.parameters.preset = *parseSpeedPreset(preset.toStdString());
+        if (homeJoint1Deg != 90.0) {
+            JointVector home = *file.poses.bowls[0].above.jointsDeg;
+            home[0] = homeJoint1Deg;
+            file.poses.home = TaughtPose{home, {}};
+        }
+        const RobotModel model = defaultRobotModel();
+        FeedingCyclePlanner planner(model);
+        const Result<FeedingPlan> plan = planner.plan(file.poses, file.parameters);
+        QVERIFY2(plan.ok(), plan.error().message.c_str());
+        const double share = speedSettings(file.parameters.preset).jointLimitFraction * (1.0 + 1e-6);
+        for (const PlanSegment &segment : plan->plan.segments()) {
+            if (segment.phase != "to_bowl" && segment.phase != "transit" && segment.phase != "return")
+                continue;
+            const MotionPeaks peaks = scanMotionPeaks(segment.motion);
+            for (std::size_t j = 0; j < kJointCount; ++j) {
+                const JointLimits &l = model.limits[j];
+                const QString where = QStringLiteral("%1 joint %2").arg(segment.phase.c_str()).arg(j + 1);
+                QVERIFY2(peaks.velocity[j].value <= share * l.maxVelocityDegS, qPrintable(where));
+                QVERIFY2(peaks.acceleration[j].value <= share * l.maxAccelDegS2, qPrintable(where));
+                QVERIFY2(peaks.jerk[j].value <= share * l.maxJerkDegS3, qPrintable(where));
+            }
+        }
+    }
+
+    // A strict spill angle slows the carrying leg (transit) until its tip acceleration is under
+    // g sin(angle); the empty leg to the bowl keeps its own timing.
+    void spillCapSlowsOnlyTheCarryingLeg()
+    {
+        PosesFile file = example();
+        const RobotModel model = defaultRobotModel();
+        FeedingCyclePlanner planner(model);
+        const Result<FeedingPlan> usual = planner.plan(file.poses, file.parameters);
+        QVERIFY(usual.ok());
+        const PlanMetrics before = computePlanMetrics(usual->plan, model);
+        file.parameters.maxSpillAngleDeg = 1.0;
+        const Result<FeedingPlan> strict = planner.plan(file.poses, file.parameters);
+        QVERIFY2(strict.ok(), strict.error().message.c_str());
+        const PlanMetrics after = computePlanMetrics(strict->plan, model);
+
+        const double allowedMmS2 = kGravityMS2 * 1000.0 * std::sin(degToRad(1.0));
+        QVERIFY2(phase(before, "transit")->maxTipAccelMmS2 > allowedMmS2, "the cap must bind for this test");
+        QVERIFY2(phase(after, "transit")->maxTipAccelMmS2 <= allowedMmS2,
+                 qPrintable(QString::number(phase(after, "transit")->maxTipAccelMmS2)));
+        QVERIFY(phase(after, "transit")->durationS > phase(before, "transit")->durationS);
+        QCOMPARE(phase(after, "to_bowl")->durationS, phase(before, "to_bowl")->durationS);
     }
 
     // The straight lines go where the poses file says: down into the food, forward along the
