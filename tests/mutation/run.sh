@@ -202,7 +202,7 @@ for i in "${!ids[@]}"; do
     cp "$work/original" "$target"
     touch "$target"
     seconds=$(($(date +%s) - start))
-    rows+=("$(printf '%-10s %-44s %-14s %-40s %5s' "$mid" "${files[$i]}" "$result" "${by:0:40}" "$seconds")")
+    rows+=("$(printf '%-10s %-44s %-14s %-40s %5s' "$mid" "${files[$i]}" "$result" "$by" "$seconds")")
     echo "${rows[-1]}"
 done
 wall=$(($(date +%s) - run_start))

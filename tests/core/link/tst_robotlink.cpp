@@ -206,18 +206,29 @@ private slots:
         QVERIFY(!bench.robot->servosPowered()); // nothing reached the robot
     }
 
+    void refusesAPlanThatDoesNotStartWhereTheArmHolds_data()
+    {
+        QTest::addColumn<double>("joint1OffsetDeg");
+        QTest::newRow("30 deg above the arm (home)") << 30.0;
+        QTest::newRow("5 deg below the arm") << -5.0;
+    }
     void refusesAPlanThatDoesNotStartWhereTheArmHolds()
     {
+        QFETCH(double, joint1OffsetDeg);
         SimBench bench;
         QVERIFY(bench.connect());
         QSignalSpy finished(&bench.link, &RobotLink::finished);
         QVERIFY(bench.link.execute(plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), 1.0)).ok());
         QVERIFY(bench.runUntil([&] { return finished.count() == 1; }, 3000));
         bench.run(200); // a STATUS reports the powered servos
-        const Status status = bench.link.execute(plannedMove(bench.model, bench.model.homeDeg, awayFromHome(), 1.0));
+        JointVector start = awayFromHome();
+        start[0] += joint1OffsetDeg;
+        const Status status = bench.link.execute(plannedMove(bench.model, start, awayFromHome(), 1.0));
         QVERIFY(!status.ok());
         QVERIFY(status.error().code == ErrorCode::Infeasible);
         QCOMPARE(status.error().joint, 0);
+        QVERIFY2(QString::fromStdString(status.error().message).contains("it must start within 0.5 deg"),
+                 status.error().message.c_str());
     }
 
     void disconnectMidMotionHoldsAndAReconnectStartsClean()

@@ -6,6 +6,7 @@
 #include "core/link/simbench.h"
 #include "sessionposes.h"
 #include "session/feedingsession.h"
+#include "trajectory/planner.h"
 
 #include <QSignalSpy>
 
@@ -142,14 +143,83 @@ private slots:
         QVERIFY(session.needsWayBack());
         QVERIFY(session.feedBlockedReason(0).startsWith(QStringLiteral("The spoon did not get back home")));
         QVERIFY(!session.feed(0).ok());
-        QSignalSpy finished(&session, &FeedingSession::cycleFinished);
         QVERIFY(session.goHome().ok());
         QCOMPARE(session.cyclePlan().segments().front().phase, std::string("return"));
+        // A STOP on the way home leaves the spoon out again: the way back is offered again.
+        bench.run(500);
+        session.stop();
+        bench.run(1000);
+        QVERIFY(maxDistanceDeg(bench.robot->actualDeg(), *test::taughtProfile().homeDeg) > 1.0);
+        session.clearStop();
+        QVERIFY(bench.runUntil([&] { return session.state() == SessionState::Ready; }, 2000));
+        QVERIFY(session.needsWayBack());
+        QSignalSpy finished(&session, &FeedingSession::cycleFinished);
+        QVERIFY(session.goHome().ok());
         QVERIFY(bench.runUntil([&] { return finished.count() == 1; }, kCycleBudgetMs));
         QVERIFY(!session.needsWayBack());
         QVERIFY(session.feed(0).ok());
         QCOMPARE(session.cyclePlan().segments().front().phase, std::string("to_bowl"));
         QVERIFY(bench.runUntil([&] { return session.state() == SessionState::WaitingForDone; }, kCycleBudgetMs));
+    }
+
+    // Stopped at the mouth, the spoon is taken back along the approach line; stopped again on
+    // the joint leg home, it is no longer at the mouth: the next way back goes straight home.
+    void secondStopOnTheWayBackIsWhereTheSpoonIsNow()
+    {
+        test::SimBench bench;
+        FeedingSession session(bench.link, bench.model);
+        QVERIFY(bench.connect());
+        UserProfile profile = test::taughtProfile();
+        profile.parameters.dwellS = 0.0;
+        session.setProfile(profile);
+        QVERIFY(session.feed(0).ok());
+        QVERIFY(bench.runUntil([&] { return session.state() == SessionState::WaitingForDone; }, kCycleBudgetMs));
+        const auto stopAndClear = [&] {
+            session.stop();
+            bench.run(1000);
+            session.clearStop();
+            return bench.runUntil([&] { return session.state() == SessionState::Ready; }, 2000);
+        };
+        QVERIFY(stopAndClear());
+        QVERIFY(session.takeSpoonBack().ok());
+        const std::vector<PhaseSpan> back = session.cyclePlan().phases();
+        QCOMPARE(back.front().phase, std::string("retreat"));
+        QCOMPARE(back.back().phase, std::string("return"));
+        bench.run(static_cast<int>(1000.0 * back.back().startS) + 500); // on the joint leg home
+        QCOMPARE(session.state(), SessionState::Moving);
+        QVERIFY(stopAndClear());
+        QVERIFY(session.needsWayBack());
+        QVERIFY(session.takeSpoonBack().ok());
+        QCOMPARE(session.cyclePlan().segments().front().phase, std::string("return"));
+    }
+
+    // A teach move runs a quintic at a quarter of every rate limit: it takes that plan's time.
+    // Joint 1 turns 90 deg, far enough for the velocity limit to set the time.
+    void teachMovesRunAtAQuarterOfTheLimits()
+    {
+        test::SimBench bench;
+        FeedingSession session(bench.link, bench.model);
+        QVERIFY(bench.connect());
+        const JointVector target = (JointVector() << 180.0, 60.0, 30.0, 10.0, -60.0).finished();
+        TrajectoryInput slow;
+        slow.startDeg = bench.model.homeDeg;
+        slow.goalDeg = target;
+        slow.profile = *parseProfile("quintic");
+        slow.limits = bench.model.limits;
+        for (JointLimits &l : slow.limits) {
+            l.maxVelocityDegS *= 0.25;
+            l.maxAccelDegS2 *= 0.25;
+            l.maxJerkDegS3 *= 0.25;
+        }
+        const double expectedMs = 1000.0 * planTrajectory(slow)->durationS();
+        QVERIFY(expectedMs > 500.0);
+        QSignalSpy moved(&session, &FeedingSession::moveFinished);
+        const std::uint32_t startMs = bench.robot->nowMs();
+        QVERIFY(session.moveTo(target).ok());
+        QVERIFY(bench.runUntil([&] { return moved.count() == 1; }, 30000));
+        const double tookMs = bench.robot->nowMs() - startMs;
+        QVERIFY2(tookMs >= expectedMs && tookMs < expectedMs + 1000.0,
+                 qPrintable(QStringLiteral("%1 ms for a %2 ms plan").arg(tookMs).arg(expectedMs)));
     }
 
     void teachMovesFollowTheNewestTarget()
