@@ -3,34 +3,13 @@
 
 #include "common/testmain.h"
 #include "cycle/feedingcycle.h"
-#include "cycle/planmetrics.h"
-#include "cycle/posesfile.h"
+#include "cycletestsupport.h"
 #include "robot/robotconfig.h"
 
 #include <QtTest/QTest>
 
 using namespace spoonbot;
-
-namespace {
-
-PosesFile example()
-{
-    const Result<PosesFile> file = loadPosesFile(QStringLiteral(SPOONBOT_SOURCE_DIR "/resources/poses/example-poses.json"));
-    if (!file)
-        qFatal("%s", file.error().message.c_str());
-    return *file;
-}
-
-const PhaseMetrics *phase(const PlanMetrics &m, const char *name)
-{
-    for (const PhaseMetrics &p : m.phases) {
-        if (p.phase == name)
-            return &p;
-    }
-    return nullptr;
-}
-
-} // namespace
+using namespace spoonbot::test;
 
 class TestFeedingCycle : public QObject
 {
@@ -54,7 +33,7 @@ private slots:
         QFETCH(QString, preset);
         QFETCH(QString, mode);
         QFETCH(QString, profile);
-        PosesFile file = example();
+        PosesFile file = examplePoses();
         file.parameters.preset = *parseSpeedPreset(preset.toStdString());
         file.parameters.mode = *parseViaMode(mode.toStdString());
         file.parameters.profile = *parseProfile(profile.toStdString());
@@ -100,7 +79,7 @@ private slots:
     // Dwell 0: the plan stops at the mouth; retreat and return wait for the user's Done.
     void zeroDwellWaitsForContinue()
     {
-        PosesFile file = example();
+        PosesFile file = examplePoses();
         file.parameters.dwellS = 0.0;
         const RobotModel model = defaultRobotModel();
         FeedingCyclePlanner planner(model);
@@ -130,7 +109,7 @@ private slots:
         QFETCH(int, what);
         QFETCH(int, code);
         QFETCH(QString, needle);
-        PosesFile file = example();
+        PosesFile file = examplePoses();
         switch (what) {
         case 0: file.poses.mouth = TaughtPose{std::nullopt, SpoonTarget{Eigen::Vector3d(0, 900, 0), 0.0}}; break;
         case 1: file.parameters.bowl = 2; break;
@@ -147,7 +126,7 @@ private slots:
 
     void posesFileRoundTrips()
     {
-        const PosesFile file = example();
+        const PosesFile file = examplePoses();
         const Result<PosesFile> again = parsePosesFile(posesFileToJson(file));
         QVERIFY(again.ok());
         QCOMPARE(posesFileToJson(*again), posesFileToJson(file));
