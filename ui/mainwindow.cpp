@@ -86,18 +86,18 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     connect(&context.link(), &link::RobotLink::telemetry, this,
             [this] { m_armView->setPose(m_context.session().livePoseDeg()); });
     connect(m_caregiver, &CaregiverScreen::profileEdited, this, [this](const session::UserProfile &p) {
-        if (Status saved = m_context.profiles().save(p); !saved)
+        if (VoidResult saved = m_context.profiles().save(p); !saved)
             m_stopBar->setProfileText(tr("%1 (not saved: %2)").arg(p.name, plainSaveReason(saved.error())));
     });
     connect(m_engineering, &EngineeringScreen::executeRequested, this, [this](const ExecutablePlan &plan) {
         const auto started = m_context.session().runPlan(plan);
-        const Status result = started ? Status(Done{}) : Status(started.error());
+        const VoidResult result = started ? VoidResult(Done{}) : VoidResult(started.error());
         if (result)
             m_context.recorder().recordNextPlan();
         m_engineering->showRunResult(result);
     });
     connect(m_engineering, &EngineeringScreen::moveToStartRequested, this, [this](const JointVector &startDeg) {
-        const Status result = m_context.session().moveTo(startDeg);
+        const VoidResult result = m_context.session().moveTo(startDeg);
         m_engineeringMove = result.ok();
         m_engineering->showMoveToStartResult(result);
     });

@@ -66,7 +66,7 @@ int runCompare(const QStringList &arguments)
     const auto joints = jointsFromOptions(parser, curves);
     if (!joints)
         return failInput(joints.error());
-    if (const Status plotted = plotFromOptions(parser, curves, *joints); !plotted)
+    if (const VoidResult plotted = plotFromOptions(parser, curves, *joints); !plotted)
         return fail(plotted.error());
     switch (format) {
     case Format::Csv: printBytes(metricsToCsv(curves, *joints)); break;

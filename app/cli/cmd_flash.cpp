@@ -42,9 +42,9 @@ int runFlash(const QStringList &arguments)
     flash::FirmwareFlasher flasher;
     QTextStream err(stderr);
     QEventLoop loop;
-    Status result = Error{ErrorCode::Io, "avrdude did not report"};
+    VoidResult result = Error{ErrorCode::Io, "avrdude did not report"};
     QObject::connect(&flasher, &flash::FirmwareFlasher::output, [&err](const QString &text) { err << text << Qt::flush; });
-    QObject::connect(&flasher, &flash::FirmwareFlasher::finished, [&](const Status &status) {
+    QObject::connect(&flasher, &flash::FirmwareFlasher::finished, [&](const VoidResult &status) {
         result = status;
         loop.quit();
     });

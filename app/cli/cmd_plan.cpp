@@ -93,7 +93,7 @@ int runPlan(const QStringList &arguments)
     if (!model)
         return failInput(model.error());
     ComparisonCurve curve = measureTrajectory(*trajectory, *model);
-    if (const Status plotted = plotFromOptions(parser, {curve}, movingJoints({curve})); !plotted)
+    if (const VoidResult plotted = plotFromOptions(parser, {curve}, movingJoints({curve})); !plotted)
         return fail(plotted.error());
     resampleCurve(curve, *times);
 

@@ -79,7 +79,7 @@ struct RunRequest
 
 //! The link's own gate, before connecting: where the arm holds is not known yet, so the start
 //! is checked once connected (--vmax and the like change the plan, never the arm's limits).
-Status checkRunnable(const ExecutablePlan &plan, const RobotModel &model)
+VoidResult checkRunnable(const ExecutablePlan &plan, const RobotModel &model)
 {
     MotionGate gate;
     gate.periodS = proto::kServoPeriodMs / 1000.0;
@@ -99,7 +99,7 @@ Result<RunRequest> requestFromOptions(const QCommandLineParser &parser, const Ro
         if (!trajectory)
             return trajectory.error();
         request.move = toExecutablePlan(*trajectory);
-        if (const Status runnable = checkRunnable(*request.move, model); !runnable)
+        if (const VoidResult runnable = checkRunnable(*request.move, model); !runnable)
             return runnable.error();
         return request;
     }
@@ -112,7 +112,7 @@ Result<RunRequest> requestFromOptions(const QCommandLineParser &parser, const Ro
     for (const JointPlan *plan : {&planned->plan, planned->afterContinue ? &*planned->afterContinue : nullptr}) {
         if (!plan)
             continue;
-        if (const Status runnable = checkRunnable(sharedExecutablePlan(*plan), model); !runnable)
+        if (const VoidResult runnable = checkRunnable(sharedExecutablePlan(*plan), model); !runnable)
             return runnable.error();
     }
     request.cycle = std::move(planned).value();
@@ -167,10 +167,10 @@ int runRun(const QStringList &arguments)
     QObject::connect(&robot, &link::RobotLink::connected, [&](const link::LinkInfo &info) {
         err << "connected to " << info.displayName << " (firmware " << info.firmwareVersion << ")\n";
         err.flush();
-        Status started = Done{};
+        VoidResult started = Done{};
         if (request->move) {
             const auto motion = runner.runPlan(*request->move);
-            started = motion ? Status(Done{}) : Status(motion.error());
+            started = motion ? VoidResult(Done{}) : VoidResult(motion.error());
             if (motion) {
                 move = *motion;
                 QObject::connect(move.get(), &session::Motion::ended, [&](session::Motion::Outcome outcome) {

@@ -5,7 +5,7 @@ namespace spoonbot::cli {
 namespace {
 
 //! Options override the poses file's parameters.
-Status applyOptions(const QCommandLineParser &parser, CycleParameters &p)
+VoidResult applyOptions(const QCommandLineParser &parser, CycleParameters &p)
 {
     const auto text = [&](const char *name) { return parser.value(QLatin1String(name)).toStdString(); };
     if (parser.isSet(QStringLiteral("profile"))) {
@@ -55,7 +55,7 @@ Result<PosesFile> posesFromOptions(const QCommandLineParser &parser, const QStri
     Result<PosesFile> file = loadPosesFile(parser.value(fileOption));
     if (!file)
         return file.error();
-    if (const Status applied = applyOptions(parser, file.value().parameters); !applied)
+    if (const VoidResult applied = applyOptions(parser, file.value().parameters); !applied)
         return applied.error();
     return file;
 }

@@ -49,7 +49,7 @@ void addJointOption(QCommandLineParser &parser, const JointOption &option)
 }
 
 //! Reads a five-value option into `target` when it is set.
-Status readJointOption(const QCommandLineParser &parser, const JointOption &option, JointVector &target)
+VoidResult readJointOption(const QCommandLineParser &parser, const JointOption &option, JointVector &target)
 {
     const QString name = QString::fromLatin1(option.name);
     if (!parser.isSet(name))
@@ -110,7 +110,7 @@ Result<TrajectoryInput> moveFromOptions(const QCommandLineParser &parser, const 
         limits[2][joint] = model.limits[std::size_t(joint)].maxJerkDegS3;
     }
     for (int k = 0; k < 3; ++k) {
-        if (const Status read = readJointOption(parser, kLimitOptions[k], limits[k]); !read)
+        if (const VoidResult read = readJointOption(parser, kLimitOptions[k], limits[k]); !read)
             return read.error();
     }
     for (int joint = 0; joint < kJointCount; ++joint) {
@@ -123,7 +123,7 @@ Result<TrajectoryInput> moveFromOptions(const QCommandLineParser &parser, const 
     BoundaryConditions &b = input.boundary;
     JointVector *targets[] = {&b.v0, &b.vf, &b.a0, &b.af, &b.j0, &b.jf, &b.s0, &b.sf};
     for (std::size_t k = 0; k < std::size(kBoundaryOptions); ++k) {
-        if (const Status read = readJointOption(parser, kBoundaryOptions[k], *targets[k]); !read)
+        if (const VoidResult read = readJointOption(parser, kBoundaryOptions[k], *targets[k]); !read)
             return read.error();
     }
     return input;

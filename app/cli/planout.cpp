@@ -43,7 +43,7 @@ void printText(const ComparisonCurve &curve, const QJsonObject &context)
 int printPlan(const QCommandLineParser &parser, ComparisonCurve curve, double rateHz, Format format,
               const QJsonObject &context)
 {
-    if (const Status plotted = plotFromOptions(parser, {curve}, kAllJoints); !plotted)
+    if (const VoidResult plotted = plotFromOptions(parser, {curve}, kAllJoints); !plotted)
         return fail(plotted.error());
     const auto samples = curve.plan.sample(rateHz);
     if (!samples)

@@ -49,7 +49,7 @@ void addPlotOptions(QCommandLineParser &parser)
                       QStringLiteral("S"), QStringLiteral("2")});
 }
 
-Status plotFromOptions(const QCommandLineParser &parser, const std::vector<ComparisonCurve> &curves,
+VoidResult plotFromOptions(const QCommandLineParser &parser, const std::vector<ComparisonCurve> &curves,
                        const JointMask &shown)
 {
     if (!parser.isSet(kPlot))

@@ -15,7 +15,7 @@ namespace spoonbot::cli {
 
 void addPlotOptions(QCommandLineParser &parser);
 //! Draws `curves` (the joints in `shown`) when --plot is set; Done when it is not.
-Status plotFromOptions(const QCommandLineParser &parser, const std::vector<ComparisonCurve> &curves,
+VoidResult plotFromOptions(const QCommandLineParser &parser, const std::vector<ComparisonCurve> &curves,
                        const JointMask &shown);
 
 //! A QApplication on the offscreen platform when the arguments ask for --plot (charts need

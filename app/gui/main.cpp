@@ -109,7 +109,7 @@ int main(int argc, char **argv)
 
     spoonbot::session::AppContext context;
     if (QFile::exists(spoonbot::SettingsScreen::robotFilePath())) {
-        if (spoonbot::Status s = context.config().load(spoonbot::SettingsScreen::robotFilePath()); !s)
+        if (spoonbot::VoidResult s = context.config().load(spoonbot::SettingsScreen::robotFilePath()); !s)
             QTextStream(stderr) << "robot configuration not used: " << s.error().message.c_str() << '\n';
     }
     spoonbot::MainWindow window(context);

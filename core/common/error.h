@@ -60,6 +60,6 @@ private:
 //! The value of an operation that returns nothing but may fail.
 struct Done {};
 //! Result of an operation that returns nothing but may fail: `return Done{};` on success.
-using Status = Result<Done>;
+using VoidResult = Result<Done>;
 
 } // namespace spoonbot

@@ -101,7 +101,7 @@ Error prefixed(const char *what, const Error &e)
     return Error{e.code, std::string(what) + ": " + e.message, e.joint};
 }
 
-Status validate(const FeedingPoses &poses, const CycleParameters &p)
+VoidResult validate(const FeedingPoses &poses, const CycleParameters &p)
 {
     const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
     if (poses.bowls.empty())
@@ -196,7 +196,7 @@ Result<JointVector> FeedingCyclePlanner::level(const JointVector &taughtDeg, con
     return q;
 }
 
-Status FeedingCyclePlanner::line(JointPlan &plan, CyclePhase phase, const JointVector &startDeg,
+VoidResult FeedingCyclePlanner::line(JointPlan &plan, CyclePhase phase, const JointVector &startDeg,
                                  const Eigen::Vector3d &goalMm, const ProfileSpec &profile, const PathLimits &limits,
                                  JointVector &endDeg)
 {
@@ -214,7 +214,7 @@ Status FeedingCyclePlanner::line(JointPlan &plan, CyclePhase phase, const JointV
     return Done{};
 }
 
-Status FeedingCyclePlanner::joints(JointPlan &plan, CyclePhase phase, const JointVector &fromDeg,
+VoidResult FeedingCyclePlanner::joints(JointPlan &plan, CyclePhase phase, const JointVector &fromDeg,
                                    const JointVector &toDeg, const CycleParameters &parameters)
 {
     ViaInput in;
@@ -244,9 +244,9 @@ Status FeedingCyclePlanner::joints(JointPlan &plan, CyclePhase phase, const Join
     return Done{};
 }
 
-Status FeedingCyclePlanner::prepare(const FeedingPoses &poses, const CycleParameters &p)
+VoidResult FeedingCyclePlanner::prepare(const FeedingPoses &poses, const CycleParameters &p)
 {
-    if (Status valid = validate(poses, p); !valid)
+    if (VoidResult valid = validate(poses, p); !valid)
         return valid;
     const SpeedSettings speed = speedSettings(p.preset);
     m_scaledLimits = m_model.limits;
@@ -293,7 +293,7 @@ Result<FeedingCyclePlanner::Targets> FeedingCyclePlanner::targets(const FeedingP
 
 Result<FeedingPlan> FeedingCyclePlanner::plan(const FeedingPoses &poses, const CycleParameters &p)
 {
-    if (Status ready = prepare(poses, p); !ready)
+    if (VoidResult ready = prepare(poses, p); !ready)
         return ready.error();
     Result<Targets> t = targets(poses, p);
     if (!t)
@@ -304,34 +304,34 @@ Result<FeedingPlan> FeedingCyclePlanner::plan(const FeedingPoses &poses, const C
 
     FeedingPlan out;
     JointPlan &plan = out.plan;
-    if (Status s = joints(plan, CyclePhase::ToBowl, t->homeDeg, t->aboveDeg, p); !s)
+    if (VoidResult s = joints(plan, CyclePhase::ToBowl, t->homeDeg, t->aboveDeg, p); !s)
         return s.error();
     JointVector q = t->aboveDeg;
     const Eigen::Vector3d down(0.0, 0.0, -bowl.dipDepthMm);
     const SpoonPose abovePose = m_lines.ik().fk().jntToSpoon(t->aboveDeg);
     if (bowl.dipDepthMm > 0.0) {
-        if (Status s = line(plan, CyclePhase::Dip, q, abovePose.tipMm + down, p.profile, speed.bowlPath, q); !s)
+        if (VoidResult s = line(plan, CyclePhase::Dip, q, abovePose.tipMm + down, p.profile, speed.bowlPath, q); !s)
             return s.error();
     }
     const Eigen::Vector3d scoopEndMm = abovePose.tipMm + down + bowl.scoopLengthMm * heading(abovePose);
     if (bowl.scoopLengthMm > 0.0) {
-        if (Status s = line(plan, CyclePhase::Scoop, q, scoopEndMm, p.profile, speed.bowlPath, q); !s)
+        if (VoidResult s = line(plan, CyclePhase::Scoop, q, scoopEndMm, p.profile, speed.bowlPath, q); !s)
             return s.error();
     }
     if (bowl.dipDepthMm > 0.0) {
-        if (Status s = line(plan, CyclePhase::Lift, q, scoopEndMm - down, p.profile, speed.bowlPath, q); !s)
+        if (VoidResult s = line(plan, CyclePhase::Lift, q, scoopEndMm - down, p.profile, speed.bowlPath, q); !s)
             return s.error();
     }
-    if (Status s = joints(plan, CyclePhase::Transit, q, t->approachStartDeg, p); !s)
+    if (VoidResult s = joints(plan, CyclePhase::Transit, q, t->approachStartDeg, p); !s)
         return s.error();
-    if (Status s = line(plan, CyclePhase::Approach, t->approachStartDeg, t->mouthPose.tipMm, p.profile, approach, q); !s)
+    if (VoidResult s = line(plan, CyclePhase::Approach, t->approachStartDeg, t->mouthPose.tipMm, p.profile, approach, q); !s)
         return s.error();
 
     JointPlan retreat;
     JointVector back = q;
-    if (Status s = line(retreat, CyclePhase::Retreat, q, t->approachMm, p.profile, approach, back); !s)
+    if (VoidResult s = line(retreat, CyclePhase::Retreat, q, t->approachMm, p.profile, approach, back); !s)
         return s.error();
-    if (Status s = joints(retreat, CyclePhase::Return, back, t->homeDeg, p); !s)
+    if (VoidResult s = joints(retreat, CyclePhase::Return, back, t->homeDeg, p); !s)
         return s.error();
     if (p.dwellS > 0.0) {
         plan.append(phaseName(CyclePhase::Dwell), HoldPiece(q, p.dwellS), true);
@@ -345,7 +345,7 @@ Result<FeedingPlan> FeedingCyclePlanner::plan(const FeedingPoses &poses, const C
 Result<JointPlan> FeedingCyclePlanner::planBack(const FeedingPoses &poses, const CycleParameters &p,
                                                 const JointVector &fromDeg, StopPlace place)
 {
-    if (Status ready = prepare(poses, p); !ready)
+    if (VoidResult ready = prepare(poses, p); !ready)
         return ready.error();
     Result<Targets> t = targets(poses, p);
     if (!t)
@@ -360,11 +360,11 @@ Result<JointPlan> FeedingCyclePlanner::planBack(const FeedingPoses &poses, const
         const Eigen::Vector3d clearMm = inBowl ? Eigen::Vector3d(tipMm.x(), tipMm.y(), aboveZMm) : t->approachMm;
         if ((clearMm - tipMm).norm() > kMinBackLineMm) {
             const CyclePhase phase = inBowl ? CyclePhase::Lift : CyclePhase::Retreat;
-            if (Status s = line(out, phase, fromDeg, clearMm, p.profile, approachLimits(p), q); !s)
+            if (VoidResult s = line(out, phase, fromDeg, clearMm, p.profile, approachLimits(p), q); !s)
                 return s.error();
         }
     }
-    if (Status s = joints(out, CyclePhase::Return, q, t->homeDeg, p); !s)
+    if (VoidResult s = joints(out, CyclePhase::Return, q, t->homeDeg, p); !s)
         return s.error();
     return out;
 }

@@ -72,13 +72,13 @@ private:
         Eigen::Vector3d approachMm = Eigen::Vector3d::Zero(); //!< [mm] tip at the approach start
     };
     //! Validates and scales the joint limits for `parameters`.
-    Status prepare(const FeedingPoses &poses, const CycleParameters &parameters);
+    VoidResult prepare(const FeedingPoses &poses, const CycleParameters &parameters);
     Result<Targets> targets(const FeedingPoses &poses, const CycleParameters &parameters);
     Result<JointVector> resolve(const TaughtPose &pose, const char *name, const JointVector &seedDeg);
     Result<JointVector> level(const JointVector &taughtDeg, const char *name);
-    Status line(JointPlan &plan, CyclePhase phase, const JointVector &startDeg, const Eigen::Vector3d &goalMm,
+    VoidResult line(JointPlan &plan, CyclePhase phase, const JointVector &startDeg, const Eigen::Vector3d &goalMm,
                 const ProfileSpec &profile, const PathLimits &limits, JointVector &endDeg);
-    Status joints(JointPlan &plan, CyclePhase phase, const JointVector &fromDeg, const JointVector &toDeg,
+    VoidResult joints(JointPlan &plan, CyclePhase phase, const JointVector &fromDeg, const JointVector &toDeg,
                   const CycleParameters &parameters);
 
     RobotModel m_model;

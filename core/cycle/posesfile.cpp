@@ -27,7 +27,7 @@ Result<double> number(const QJsonObject &o, const QString &key, const QString &p
 }
 
 //! Writes the optional number o[key] into `out`, or an error.
-Status optionalNumber(const QJsonObject &o, const QString &key, const QString &path, const char *unit, double &out)
+VoidResult optionalNumber(const QJsonObject &o, const QString &key, const QString &path, const char *unit, double &out)
 {
     if (!o.contains(key))
         return Done{};
@@ -78,10 +78,10 @@ Result<TaughtPose> pose(const QJsonValue &value, const QString &path)
     return p;
 }
 
-Status parameters(const QJsonObject &o, CycleParameters &p)
+VoidResult parameters(const QJsonObject &o, CycleParameters &p)
 {
     const QString path = QStringLiteral("parameters");
-    const auto text = [&](const char *key, const auto &parse, auto &out) -> Status {
+    const auto text = [&](const char *key, const auto &parse, auto &out) -> VoidResult {
         const QJsonValue v = o.value(QLatin1String(key));
         if (v.isUndefined())
             return Done{};
@@ -93,11 +93,11 @@ Status parameters(const QJsonObject &o, CycleParameters &p)
         out = *parsed;
         return Done{};
     };
-    if (Status s = text("profile", parseProfile, p.profile); !s)
+    if (VoidResult s = text("profile", parseProfile, p.profile); !s)
         return s;
-    if (Status s = text("preset", parseSpeedPreset, p.preset); !s)
+    if (VoidResult s = text("preset", parseSpeedPreset, p.preset); !s)
         return s;
-    if (Status s = text("mode", parseViaMode, p.mode); !s)
+    if (VoidResult s = text("mode", parseViaMode, p.mode); !s)
         return s;
     const std::array<std::tuple<const char *, const char *, double *>, 6> fields{{
         {"approach_distance_mm", "mm", &p.approachDistanceMm},
@@ -108,11 +108,11 @@ Status parameters(const QJsonObject &o, CycleParameters &p)
         {"max_spill_angle_deg", "deg", &p.maxSpillAngleDeg},
     }};
     for (const auto &[key, unit, out] : fields) {
-        if (Status s = optionalNumber(o, QLatin1String(key), path, unit, *out); !s)
+        if (VoidResult s = optionalNumber(o, QLatin1String(key), path, unit, *out); !s)
             return s;
     }
     double bowl = p.bowl;
-    if (Status s = optionalNumber(o, QStringLiteral("bowl"), path, "index", bowl); !s)
+    if (VoidResult s = optionalNumber(o, QStringLiteral("bowl"), path, "index", bowl); !s)
         return s;
     if (bowl != std::floor(bowl) || bowl < 0)
         return invalid(QStringLiteral("parameters.bowl is %1; must be a 0-based index").arg(bowl));
@@ -176,7 +176,7 @@ Result<PosesFile> parsePosesFile(const QByteArray &json)
             return scoop.error();
         file.poses.bowls.push_back(BowlPose{*above, *dip, *scoop});
     }
-    if (Status s = parameters(root.value(QStringLiteral("parameters")).toObject(), file.parameters); !s)
+    if (VoidResult s = parameters(root.value(QStringLiteral("parameters")).toObject(), file.parameters); !s)
         return s.error();
     return file;
 }
@@ -225,7 +225,7 @@ Result<PosesFile> loadPosesFile(const QString &path)
     return file;
 }
 
-Status savePosesFile(const PosesFile &file, const QString &path)
+VoidResult savePosesFile(const PosesFile &file, const QString &path)
 {
     return writeFileAtomically(path, posesFileToJson(file), QStringLiteral("the poses file"));
 }

@@ -41,6 +41,6 @@ QByteArray posesFileToJson(const PosesFile &file);
 //! the temps a killed save left.
 Result<PosesFile> loadPosesFile(const QString &path);
 //! Written atomically (writeFileAtomically): DiskFull or Io, old file kept, on failure.
-Status savePosesFile(const PosesFile &file, const QString &path);
+VoidResult savePosesFile(const PosesFile &file, const QString &path);
 
 } // namespace spoonbot

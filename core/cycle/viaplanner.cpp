@@ -17,7 +17,7 @@ namespace {
 //! Planned peaks land this far below the limits, so rounding never reads as a violation.
 constexpr double kTimingMargin = 1e-6;
 
-Status validate(const ViaInput &in)
+VoidResult validate(const ViaInput &in)
 {
     if (in.waypointsDeg.size() < 2) {
         return Error{ErrorCode::InvalidArgument,
@@ -170,7 +170,7 @@ bool stopsAtRest(const ProfileSpec &profile)
 
 Result<JointPlan> planVia(const ViaInput &input)
 {
-    if (Status valid = validate(input); !valid)
+    if (VoidResult valid = validate(input); !valid)
         return valid.error();
     std::vector<MotionPeaks> peaks;
     Result<JointPlan> plan = input.mode == ViaMode::Smooth ? planSmooth(input, peaks) : planStop(input);

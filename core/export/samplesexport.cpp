@@ -66,12 +66,12 @@ QByteArray samplesToJson(const std::vector<ComparisonCurve> &curves, const QJson
     return toJsonRows(document);
 }
 
-Status saveSamplesCsv(const std::vector<ComparisonCurve> &curves, const QString &path)
+VoidResult saveSamplesCsv(const std::vector<ComparisonCurve> &curves, const QString &path)
 {
     return writeFileAtomically(path, samplesToCsv(curves), QStringLiteral("the sample export"));
 }
 
-Status saveSamplesJson(const std::vector<ComparisonCurve> &curves, const QString &path)
+VoidResult saveSamplesJson(const std::vector<ComparisonCurve> &curves, const QString &path)
 {
     return writeFileAtomically(path, samplesToJson(curves), QStringLiteral("the sample export"));
 }

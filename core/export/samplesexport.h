@@ -20,7 +20,7 @@ QByteArray samplesToCsv(const std::vector<ComparisonCurve> &curves);
 QByteArray samplesToJson(const std::vector<ComparisonCurve> &curves, const QJsonObject &context = {});
 
 //! samplesToCsv() / samplesToJson() written atomically; DiskFull or Io, old file kept, on failure.
-Status saveSamplesCsv(const std::vector<ComparisonCurve> &curves, const QString &path);
-Status saveSamplesJson(const std::vector<ComparisonCurve> &curves, const QString &path);
+VoidResult saveSamplesCsv(const std::vector<ComparisonCurve> &curves, const QString &path);
+VoidResult saveSamplesJson(const std::vector<ComparisonCurve> &curves, const QString &path);
 
 } // namespace spoonbot

@@ -15,7 +15,7 @@ namespace {
 //! The bootloader's baud rate on the Mega 2560 (stk500v2 "wiring" protocol) [baud].
 constexpr int kBootloaderBaud = 115200;
 
-Status checkHexFile(const QString &hexPath)
+VoidResult checkHexFile(const QString &hexPath)
 {
     if (hexPath.isEmpty())
         return Error{ErrorCode::Io, "no firmware file given and none is installed"};
@@ -97,7 +97,7 @@ QString FirmwareFlasher::shippedFirmwarePath()
     return {};
 }
 
-Status FirmwareFlasher::check(const FlashRequest &request, QString *avrdudePath)
+VoidResult FirmwareFlasher::check(const FlashRequest &request, QString *avrdudePath)
 {
     if (request.port.isEmpty()) {
         m_lastFailure = FlashFailure::InvalidRequest;
@@ -108,7 +108,7 @@ Status FirmwareFlasher::check(const FlashRequest &request, QString *avrdudePath)
         return Error{ErrorCode::InvalidArgument,
                      "the simulated robot runs the firmware's logic inside spoonbot; there is nothing to flash"};
     }
-    if (Status hex = checkHexFile(request.hexPath); !hex) {
+    if (VoidResult hex = checkHexFile(request.hexPath); !hex) {
         m_lastFailure = FlashFailure::FirmwareMissing;
         return hex;
     }
@@ -146,7 +146,7 @@ void FirmwareFlasher::start(const FlashRequest &request)
     m_lastFailure = FlashFailure::None;
     m_timeoutMs = request.timeoutMs;
     QString avrdudePath;
-    if (Status ok = check(request, &avrdudePath); !ok) {
+    if (VoidResult ok = check(request, &avrdudePath); !ok) {
         emit finished(ok);
         return;
     }

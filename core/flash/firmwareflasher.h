@@ -61,10 +61,10 @@ signals:
     void output(const QString &text);
     //! Done{} after avrdude wrote and verified the firmware, else an Io error whose
     //! message names the port or file and says what to do (lastFailure() has the cause).
-    void finished(const spoonbot::Status &status);
+    void finished(const spoonbot::VoidResult &status);
 
 private:
-    Status check(const FlashRequest &request, QString *avrdudePath);
+    VoidResult check(const FlashRequest &request, QString *avrdudePath);
     void fail(FlashFailure failure, const QString &message);
     void onProcessFinished(int exitCode, QProcess::ExitStatus exitStatus);
     void onReadyRead();

@@ -65,7 +65,7 @@ IkSolverSpoonSearch::IkSolverSpoonSearch(const RobotModel &model) : m_fk(model),
         m_midRad[k + 1] = 0.5 * (m_chain.minRad[k] + m_chain.maxRad[k]);
 }
 
-Status IkSolverSpoonSearch::checkModel(const RobotModel &model) const
+VoidResult IkSolverSpoonSearch::checkModel(const RobotModel &model) const
 {
     auto unsupported = [](const std::string &field, double value, const char *unit, const char *need) {
         return Error{ErrorCode::InvalidArgument,

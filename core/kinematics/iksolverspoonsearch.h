@@ -49,7 +49,7 @@ public:
 
     //! InvalidArgument if the model is not a T-R-R-R-R arm this solver handles (the reason names
     //! the DH or tool field); every cartToJnt() then returns it.
-    const Status &modelStatus() const { return m_modelStatus; }
+    const VoidResult &modelStatus() const { return m_modelStatus; }
 
     //! Joint angles [deg] that put the spoon at target. Errors: InvalidArgument (NaN input),
     //! OutOfReach, JointLimit (reachable only outside limits; names the joint), Singular.
@@ -96,7 +96,7 @@ private:
         double lambda(int i) const { return i == segments ? hi : lo + (hi - lo) * i / segments; }
     };
 
-    Status checkModel(const RobotModel &model) const;
+    VoidResult checkModel(const RobotModel &model) const;
     PlanarGoal planarGoal(double sigma, double radialMm, const SpoonTarget &target, double pitchRad) const;
     double wristExcessMm(const PlanarGoal &goal) const;
     void searchPlane(const PlanarGoal &goal, double q1Rad, double baseCost, Best &best);
@@ -112,7 +112,7 @@ private:
     Error jointLimitError(const SpoonTarget &target) const;
 
     FkSolverDh m_fk;
-    Status m_modelStatus = Done{};
+    VoidResult m_modelStatus = Done{};
     PlanarChain m_chain;
     double m_q1MinRad = 0.0, m_q1MaxRad = 0.0, m_q1OffsetRad = 0.0, m_q1Weight = 0.0;
     double m_a1Mm = 0.0, m_d1Mm = 0.0;

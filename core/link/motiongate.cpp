@@ -42,7 +42,7 @@ double difference(const std::vector<JointVector> &stream, std::size_t i, int ord
     return sum / std::pow(periodS, order);
 }
 
-Status checkPositions(const std::vector<JointVector> &positions, const MotionGate &gate)
+VoidResult checkPositions(const std::vector<JointVector> &positions, const MotionGate &gate)
 {
     for (std::size_t k = 0; k < positions.size(); ++k) {
         for (int j = 0; j < kJointCount; ++j) {
@@ -62,7 +62,7 @@ Status checkPositions(const std::vector<JointVector> &positions, const MotionGat
     return Done{};
 }
 
-Status checkStart(const JointVector &firstDeg, const MotionGate &gate)
+VoidResult checkStart(const JointVector &firstDeg, const MotionGate &gate)
 {
     for (int j = 0; j < kJointCount; ++j) {
         if (std::abs(firstDeg[j] - (*gate.holdingDeg)[j]) <= gate.startToleranceDeg)
@@ -76,7 +76,7 @@ Status checkStart(const JointVector &firstDeg, const MotionGate &gate)
 }
 
 //! The rates over rest · plan · rest; `planSamples` of the stream are the plan's own.
-Status checkRates(const std::vector<JointVector> &stream, std::size_t planSamples, const MotionGate &gate)
+VoidResult checkRates(const std::vector<JointVector> &stream, std::size_t planSamples, const MotionGate &gate)
 {
     for (std::size_t i = 1; i < stream.size(); ++i) {
         for (int order = 1; order <= 3 && static_cast<std::size_t>(order) <= i; ++order) {
@@ -124,16 +124,16 @@ Result<std::vector<JointVector>> passGate(const ExecutablePlan &plan, const Moti
              << static_cast<double>(gate.maxSetpoints) * gate.periodS << " s)";
         return Error{ErrorCode::InvalidArgument, text.str(), -1};
     }
-    if (Status s = checkPositions(positions, gate); !s)
+    if (VoidResult s = checkPositions(positions, gate); !s)
         return s.error();
     if (gate.holdingDeg) {
-        if (Status s = checkStart(positions.front(), gate); !s)
+        if (VoidResult s = checkStart(positions.front(), gate); !s)
             return s.error();
     }
     std::vector<JointVector> stream(kRestSamples, gate.holdingDeg.value_or(positions.front()));
     stream.insert(stream.end(), positions.begin(), positions.end());
     stream.insert(stream.end(), kRestSamples, positions.back());
-    if (Status s = checkRates(stream, positions.size(), gate); !s)
+    if (VoidResult s = checkRates(stream, positions.size(), gate); !s)
         return s.error();
     return positions;
 }

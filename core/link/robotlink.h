@@ -50,7 +50,7 @@ public:
 
     //! Checks the plan against the model's limits at the servo period and starts streaming
     //! it; PlanRejected (also signalled) when it violates a limit or the link is not Ready.
-    Status execute(const ExecutablePlan &plan);
+    VoidResult execute(const ExecutablePlan &plan);
     //! STOP at once, ahead of anything queued, in any connected state; latched until
     //! clearFault().
     void stop();

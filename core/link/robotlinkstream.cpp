@@ -9,9 +9,9 @@
 
 namespace spoonbot::link {
 
-Status RobotLink::execute(const ExecutablePlan &plan)
+VoidResult RobotLink::execute(const ExecutablePlan &plan)
 {
-    const auto reject = [this](Error error) -> Status {
+    const auto reject = [this](Error error) -> VoidResult {
         fail(LinkErrorKind::PlanRejected, QString::fromStdString(error.message));
         return error;
     };

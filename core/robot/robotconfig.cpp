@@ -58,7 +58,7 @@ Result<RobotModel> loadRobotModel(const QString &path)
     return model;
 }
 
-Status saveRobotModel(const RobotModel &model, const QString &path)
+VoidResult saveRobotModel(const RobotModel &model, const QString &path)
 {
     if (auto s = validateRobotModel(model); !s)
         return s;

@@ -23,6 +23,6 @@ RobotModel defaultRobotModel();
 Result<RobotModel> loadRobotModel(const QString &path);
 
 //! Validates, then writes atomically (writeFileAtomically): on any failure the old file is untouched.
-Status saveRobotModel(const RobotModel &model, const QString &path);
+VoidResult saveRobotModel(const RobotModel &model, const QString &path);
 
 } // namespace spoonbot

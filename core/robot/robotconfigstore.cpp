@@ -14,7 +14,7 @@ RobotConfigStore::RobotConfigStore(QObject *parent)
 {
 }
 
-Status RobotConfigStore::load(const QString &path)
+VoidResult RobotConfigStore::load(const QString &path)
 {
     Result<RobotModel> loaded = loadRobotModel(path);
     if (!loaded)
@@ -23,7 +23,7 @@ Status RobotConfigStore::load(const QString &path)
     return Done{};
 }
 
-Status RobotConfigStore::setModel(const RobotModel &model)
+VoidResult RobotConfigStore::setModel(const RobotModel &model)
 {
     if (auto s = validateRobotModel(model); !s)
         return s;
@@ -31,7 +31,7 @@ Status RobotConfigStore::setModel(const RobotModel &model)
     return Done{};
 }
 
-Status RobotConfigStore::save(const QString &path)
+VoidResult RobotConfigStore::save(const QString &path)
 {
     if (auto s = saveRobotModel(*m_snapshot, path); !s)
         return s;

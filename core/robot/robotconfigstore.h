@@ -31,11 +31,11 @@ public:
     const QString &sourcePath() const { return m_sourcePath; }
 
     //! Loads and validates a file; on success it becomes current and modelChanged() fires.
-    Status load(const QString &path);
+    VoidResult load(const QString &path);
     //! Validates a model; on success it becomes current and modelChanged() fires.
-    Status setModel(const RobotModel &model);
+    VoidResult setModel(const RobotModel &model);
     //! Saves the current model atomically; on success sourcePath() becomes path.
-    Status save(const QString &path);
+    VoidResult save(const QString &path);
 
 signals:
     void modelChanged();

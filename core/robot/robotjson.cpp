@@ -34,9 +34,9 @@ const char *typeName(const QJsonValue &value)
 }
 
 //! Every read runs (each fills its own field); the first failure is the one reported.
-Status firstError(std::initializer_list<Status> all)
+VoidResult firstError(std::initializer_list<VoidResult> all)
 {
-    for (const Status &s : all) {
+    for (const VoidResult &s : all) {
         if (!s)
             return s;
     }
@@ -49,7 +49,7 @@ std::string child(const std::string &path, const char *key)
 }
 
 //! Rejects unknown keys so that a misspelt field is reported, not silently ignored.
-Status onlyKeys(const QJsonObject &obj, const std::string &path, std::initializer_list<const char *> known,
+VoidResult onlyKeys(const QJsonObject &obj, const std::string &path, std::initializer_list<const char *> known,
                 int joint = -1)
 {
     for (auto it = obj.begin(); it != obj.end(); ++it) {
@@ -62,7 +62,7 @@ Status onlyKeys(const QJsonObject &obj, const std::string &path, std::initialize
     return Done{};
 }
 
-Status readValue(const QJsonObject &obj, const std::string &path, const char *key, QJsonValue::Type type,
+VoidResult readValue(const QJsonObject &obj, const std::string &path, const char *key, QJsonValue::Type type,
                  const std::string &expected, QJsonValue &out, int joint)
 {
     out = obj.value(QLatin1String(key));
@@ -72,7 +72,7 @@ Status readValue(const QJsonObject &obj, const std::string &path, const char *ke
     return invalid(child(path, key), state + "; must be " + expected, joint);
 }
 
-Status readNumber(const QJsonObject &obj, const std::string &path, const char *key, const char *unit,
+VoidResult readNumber(const QJsonObject &obj, const std::string &path, const char *key, const char *unit,
                   double &out, int joint = -1)
 {
     QJsonValue value;
@@ -83,7 +83,7 @@ Status readNumber(const QJsonObject &obj, const std::string &path, const char *k
     return Done{};
 }
 
-Status readObject(const QJsonObject &obj, const std::string &path, const char *key, QJsonObject &out,
+VoidResult readObject(const QJsonObject &obj, const std::string &path, const char *key, QJsonObject &out,
                   int joint = -1)
 {
     QJsonValue value;
@@ -94,7 +94,7 @@ Status readObject(const QJsonObject &obj, const std::string &path, const char *k
 }
 
 //! An object field whose keys must all be known.
-Status readSection(const QJsonObject &obj, const std::string &path, const char *key,
+VoidResult readSection(const QJsonObject &obj, const std::string &path, const char *key,
                    std::initializer_list<const char *> known, QJsonObject &out, int joint)
 {
     if (auto s = readObject(obj, path, key, out, joint); !s)
@@ -102,7 +102,7 @@ Status readSection(const QJsonObject &obj, const std::string &path, const char *
     return onlyKeys(out, child(path, key), known, joint);
 }
 
-Status readVector3(const QJsonObject &obj, const std::string &path, const char *key, const char *unit,
+VoidResult readVector3(const QJsonObject &obj, const std::string &path, const char *key, const char *unit,
                    Eigen::Vector3d &out)
 {
     const std::string expected = std::string("an array of 3 numbers [") + unit + "]";
@@ -121,7 +121,7 @@ Status readVector3(const QJsonObject &obj, const std::string &path, const char *
     return Done{};
 }
 
-Status readJoint(const QJsonObject &obj, const std::string &path, int i, RobotModel &model)
+VoidResult readJoint(const QJsonObject &obj, const std::string &path, int i, RobotModel &model)
 {
     const auto at = static_cast<std::size_t>(i);
     if (auto s = onlyKeys(obj, path, {"dh", "limits", "servo", "home_deg"}, i); !s)
@@ -175,7 +175,7 @@ Status readJoint(const QJsonObject &obj, const std::string &path, int i, RobotMo
     return readNumber(obj, path, "home_deg", "deg", model.homeDeg[i], i);
 }
 
-Status readModel(const QJsonObject &root, RobotModel &model)
+VoidResult readModel(const QJsonObject &root, RobotModel &model)
 {
     double version = 0.0;
     if (auto s = readNumber(root, "", "schema_version", "1", version); !s)

@@ -31,14 +31,14 @@ std::string valueText(double value, const char *unit)
     return text;
 }
 
-Status finite(const std::string &path, double value, const char *unit, int joint)
+VoidResult finite(const std::string &path, double value, const char *unit, int joint)
 {
     if (std::isfinite(value))
         return Done{};
     return invalid(path, valueText(value, unit) + "; must be a finite number", joint);
 }
 
-Status positive(const std::string &path, double value, const char *unit, int joint)
+VoidResult positive(const std::string &path, double value, const char *unit, int joint)
 {
     if (std::isfinite(value) && value > 0.0)
         return Done{};
@@ -53,7 +53,7 @@ constexpr double kFirmwareVelocityCeilingDegS = proto::kConfigVelocityCeilingCde
 
 //! `value` within [low, high] `unit`, the range the firmware accepts: a model it would refuse,
 //! or that the host would have to change on the way, is refused here.
-Status withinFirmware(const std::string &path, double value, double low, double high, const char *unit, int joint)
+VoidResult withinFirmware(const std::string &path, double value, double low, double high, const char *unit, int joint)
 {
     if (value >= low && value <= high)
         return Done{};
@@ -61,7 +61,7 @@ Status withinFirmware(const std::string &path, double value, double low, double 
                              + formatNumber(high) + " " + unit, joint);
 }
 
-Status unitVector(const std::string &path, const Eigen::Vector3d &v)
+VoidResult unitVector(const std::string &path, const Eigen::Vector3d &v)
 {
     if (!v.allFinite())
         return invalid(path, "has a non-finite component; must be a unit vector");
@@ -70,7 +70,7 @@ Status unitVector(const std::string &path, const Eigen::Vector3d &v)
     return Done{};
 }
 
-Status validateDh(const DhRow &dh, const std::string &path, int joint)
+VoidResult validateDh(const DhRow &dh, const std::string &path, int joint)
 {
     for (const auto &[field, value, unit] : {std::tuple{"a_mm", dh.aMm, "mm"},
                                              std::tuple{"alpha_deg", dh.alphaDeg, "deg"},
@@ -82,7 +82,7 @@ Status validateDh(const DhRow &dh, const std::string &path, int joint)
     return Done{};
 }
 
-Status validateLimits(const JointLimits &l, const std::string &path, int joint)
+VoidResult validateLimits(const JointLimits &l, const std::string &path, int joint)
 {
     if (auto s = finite(path + ".min_deg", l.minDeg, "deg", joint); !s)
         return s;
@@ -110,7 +110,7 @@ Status validateLimits(const JointLimits &l, const std::string &path, int joint)
     return positive(path + ".max_jerk_deg_s3", l.maxJerkDegS3, "deg/s^3", joint);
 }
 
-Status validateServo(const ServoCalibration &c, const JointLimits &l, const std::string &path, int joint)
+VoidResult validateServo(const ServoCalibration &c, const JointLimits &l, const std::string &path, int joint)
 {
     if (auto s = finite(path + ".zero_pulse_us", c.zeroPulseUs, "us", joint); !s)
         return s;
@@ -145,7 +145,7 @@ Status validateServo(const ServoCalibration &c, const JointLimits &l, const std:
     return Done{};
 }
 
-Status validateTool(const ToolFrame &tool)
+VoidResult validateTool(const ToolFrame &tool)
 {
     if (!tool.tipMm.allFinite())
         return invalid("tool.tip_mm", "has a non-finite component [mm]; must be finite");
@@ -162,7 +162,7 @@ Status validateTool(const ToolFrame &tool)
 
 } // namespace
 
-Status validateRobotModel(const RobotModel &model)
+VoidResult validateRobotModel(const RobotModel &model)
 {
     if (model.name.empty())
         return invalid("name", "is empty; must name the robot");

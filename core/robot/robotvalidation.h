@@ -8,6 +8,6 @@ namespace spoonbot {
 
 //! Checks every field; the first bad one is reported as ConfigInvalid with its JSON field
 //! path, value and unit, e.g. "joints[2].limits.max_velocity_deg_s is -3 deg/s; must be > 0".
-Status validateRobotModel(const RobotModel &model);
+VoidResult validateRobotModel(const RobotModel &model);
 
 } // namespace spoonbot

@@ -97,7 +97,7 @@ JointVector FeedingSession::holdingDeg() const
     return t.servosPowered ? t.commandedDeg : m_model.homeDeg;
 }
 
-Status FeedingSession::feed(int bowl)
+VoidResult FeedingSession::feed(int bowl)
 {
     if (const QString reason = feedBlockedReason(bowl); !reason.isEmpty())
         return Error{ErrorCode::Infeasible, reason.toStdString()};
@@ -111,7 +111,7 @@ Status FeedingSession::feed(int bowl)
     return runCycle(*cycle);
 }
 
-Status FeedingSession::runCycle(const FeedingPlan &cycle)
+VoidResult FeedingSession::runCycle(const FeedingPlan &cycle)
 {
     if (m_state != SessionState::Ready)
         return Error{ErrorCode::Infeasible, feedBlockedReason(m_cycleBowl).toStdString()};
@@ -128,12 +128,12 @@ Status FeedingSession::runCycle(const FeedingPlan &cycle)
     return start(std::move(whole), cycle.afterContinue, Activity::Feeding);
 }
 
-Status FeedingSession::start(JointPlan plan, const std::optional<JointPlan> &afterContinue, Activity activity)
+VoidResult FeedingSession::start(JointPlan plan, const std::optional<JointPlan> &afterContinue, Activity activity)
 {
     m_afterContinue = afterContinue;
     m_cycleOffsetS = 0.0;
     m_cycleTotalS = plan.durationS() + (m_afterContinue ? m_afterContinue->durationS() : 0.0);
-    if (Status s = run(sharedExecutablePlan(plan), activity); !s) {
+    if (VoidResult s = run(sharedExecutablePlan(plan), activity); !s) {
         m_afterContinue.reset();
         return s;
     }
@@ -146,11 +146,11 @@ Status FeedingSession::start(JointPlan plan, const std::optional<JointPlan> &aft
     return Done{};
 }
 
-Status FeedingSession::takeSpoonBack() { return wayBack(m_stoppedAt.value_or(StopPlace::Free)); }
+VoidResult FeedingSession::takeSpoonBack() { return wayBack(m_stoppedAt.value_or(StopPlace::Free)); }
 
-Status FeedingSession::goHome() { return wayBack(StopPlace::Free); }
+VoidResult FeedingSession::goHome() { return wayBack(StopPlace::Free); }
 
-Status FeedingSession::wayBack(StopPlace place)
+VoidResult FeedingSession::wayBack(StopPlace place)
 {
     if (m_state != SessionState::Ready)
         return Error{ErrorCode::Infeasible, feedBlockedReason(m_cycleBowl).toStdString()};
@@ -174,7 +174,7 @@ void FeedingSession::done()
     const JointPlan retreat = *m_afterContinue;
     m_cycleOffsetS = m_cycleTotalS - retreat.durationS();
     m_waitingForDone = false;
-    if (Status s = run(sharedExecutablePlan(retreat), Activity::Returning); !s) {
+    if (VoidResult s = run(sharedExecutablePlan(retreat), Activity::Returning); !s) {
         m_waitingForDone = true;
         m_faultReason = QString::fromStdString(s.error().message);
         updateState();
@@ -255,7 +255,7 @@ void FeedingSession::onFinished()
         if (m_queuedTargetDeg) {
             const JointVector next = *m_queuedTargetDeg;
             m_queuedTargetDeg.reset();
-            if (Status s = moveTo(next); !s)
+            if (VoidResult s = moveTo(next); !s)
                 m_faultReason = QString::fromStdString(s.error().message);
         } else {
             emit moveFinished();

@@ -54,10 +54,10 @@ public:
     //! Empty when Feed can run for `bowl` (0-based); otherwise why not, in plain words.
     QString feedBlockedReason(int bowl) const;
     //! Plans the cycle to `bowl` (0-based) from where the arm is and starts it.
-    Status feed(int bowl);
+    VoidResult feed(int bowl);
     //! Runs a planned cycle (the command line plans its own from a poses file): gently to its
     //! start first if the arm is elsewhere, then as feed() does — phases, progress, Done.
-    Status runCycle(const FeedingPlan &cycle);
+    VoidResult runCycle(const FeedingPlan &cycle);
     //! Runs one plan (the Engineering screen's curve, the command line's move) through the
     //! link's gate; its handle says how it goes and ends, and once it is reached the
     //! session knows the arm holds its end.
@@ -76,12 +76,12 @@ public:
     bool needsWayBack() const { return m_stoppedAt.has_value(); }
     //! Slowly out the way the spoon came (up out of the bowl, or back along the approach
     //! line from the mouth), then home; the cycle's steps and progress show it.
-    Status takeSpoonBack();
+    VoidResult takeSpoonBack();
     //! Slowly straight home from where it stopped.
-    Status goHome();
+    VoidResult goHome();
     //! Moves gently (kTeachSpeedFraction of the limits) to `targetDeg`. While a teach move
     //! runs, the newest target is queued and follows it.
-    Status moveTo(const JointVector &targetDeg);
+    VoidResult moveTo(const JointVector &targetDeg);
 
     SessionState state() const { return m_state; }
     bool stopLatched() const { return m_stopLatched; }
@@ -118,10 +118,10 @@ private:
 
     Result<Trajectory> gentleMove(const JointVector &fromDeg, const JointVector &toDeg) const;
     //! Runs a cycle-like plan (feed or a way back): progress, phases, cycleStarted().
-    Status start(JointPlan plan, const std::optional<JointPlan> &afterContinue, Activity activity);
-    Status wayBack(StopPlace place);
+    VoidResult start(JointPlan plan, const std::optional<JointPlan> &afterContinue, Activity activity);
+    VoidResult wayBack(StopPlace place);
     //! The one place a motion starts (feedingsessionmoves.cpp).
-    Status run(const ExecutablePlan &plan, Activity activity);
+    VoidResult run(const ExecutablePlan &plan, Activity activity);
     void onProgress(double executedS, double durationS, const QString &phase);
     void onFinished();
     void onStopped();

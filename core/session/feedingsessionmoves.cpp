@@ -25,7 +25,7 @@ Result<Trajectory> FeedingSession::gentleMove(const JointVector &fromDeg, const 
     return planTrajectory(in);
 }
 
-Status FeedingSession::moveTo(const JointVector &targetDeg)
+VoidResult FeedingSession::moveTo(const JointVector &targetDeg)
 {
     for (int j = 0; j < kJointCount; ++j) {
         const JointLimits &l = m_model.limits[static_cast<std::size_t>(j)];
@@ -53,14 +53,14 @@ Result<std::shared_ptr<const Motion>> FeedingSession::runPlan(const ExecutablePl
 {
     if (m_state != SessionState::Ready)
         return Error{ErrorCode::Infeasible, feedBlockedReason(0).toStdString()};
-    if (Status s = run(plan, Activity::Plan); !s)
+    if (VoidResult s = run(plan, Activity::Plan); !s)
         return s.error();
     return std::shared_ptr<const Motion>(m_motion);
 }
 
-Status FeedingSession::run(const ExecutablePlan &plan, Activity activity)
+VoidResult FeedingSession::run(const ExecutablePlan &plan, Activity activity)
 {
-    if (Status s = m_link.execute(plan); !s)
+    if (VoidResult s = m_link.execute(plan); !s)
         return s;
     m_activity = activity;
     m_planEndDeg = plan.at(plan.durationS).q;

@@ -67,7 +67,7 @@ Result<UserProfile> ProfileStore::load(const QString &name) const
     return out;
 }
 
-Status ProfileStore::save(const UserProfile &profile)
+VoidResult ProfileStore::save(const UserProfile &profile)
 {
     if (profile.name.trimmed().isEmpty())
         return Error{ErrorCode::InvalidArgument, "profile name is empty; a profile needs a name"};
@@ -80,13 +80,13 @@ Status ProfileStore::save(const UserProfile &profile)
     if (!QDir().mkpath(m_directory))
         return ioError(tr("%1: cannot create the profile folder").arg(m_directory));
     const QString what = QStringLiteral("profile '%1'").arg(profile.name);
-    if (Status s = writeFileAtomically(pathOf(profile.name), userProfileToJson(profile), what); !s)
+    if (VoidResult s = writeFileAtomically(pathOf(profile.name), userProfileToJson(profile), what); !s)
         return s;
     emit profilesChanged();
     return Done{};
 }
 
-Status ProfileStore::checkNewName(const QString &name) const
+VoidResult ProfileStore::checkNewName(const QString &name) const
 {
     if (name.trimmed().isEmpty())
         return Error{ErrorCode::InvalidArgument, "profile name is empty; a profile needs a name"};
@@ -97,16 +97,16 @@ Status ProfileStore::checkNewName(const QString &name) const
 
 Result<UserProfile> ProfileStore::create(const QString &name)
 {
-    if (Status s = checkNewName(name); !s)
+    if (VoidResult s = checkNewName(name); !s)
         return s.error();
     UserProfile profile;
     profile.name = name;
-    if (Status s = save(profile); !s)
+    if (VoidResult s = save(profile); !s)
         return s.error();
     return profile;
 }
 
-Status ProfileStore::rename(const QString &from, const QString &to)
+VoidResult ProfileStore::rename(const QString &from, const QString &to)
 {
     Result<UserProfile> profile = duplicate(from, to);
     if (!profile)
@@ -116,19 +116,19 @@ Status ProfileStore::rename(const QString &from, const QString &to)
 
 Result<UserProfile> ProfileStore::duplicate(const QString &from, const QString &to)
 {
-    if (Status s = checkNewName(to); !s)
+    if (VoidResult s = checkNewName(to); !s)
         return s.error();
     Result<UserProfile> profile = load(from);
     if (!profile)
         return profile.error();
     UserProfile copy = *profile;
     copy.name = to;
-    if (Status s = save(copy); !s)
+    if (VoidResult s = save(copy); !s)
         return s.error();
     return copy;
 }
 
-Status ProfileStore::remove(const QString &name)
+VoidResult ProfileStore::remove(const QString &name)
 {
     if (!QFile::remove(pathOf(name)))
         return ioError(tr("%1: cannot delete").arg(pathOf(name)));

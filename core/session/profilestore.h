@@ -33,19 +33,19 @@ public:
     Result<UserProfile> load(const QString &name) const;
     //! Writes atomically under profile.name: DiskFull or Io, old file kept, on failure. Refuses
     //! (Io, file kept) to replace a file that does not parse.
-    Status save(const UserProfile &profile);
+    VoidResult save(const UserProfile &profile);
     //! A new, untaught profile; InvalidArgument if the name is empty or taken.
     Result<UserProfile> create(const QString &name);
     //! InvalidArgument if `to` is empty or taken; the profile inside is renamed too.
-    Status rename(const QString &from, const QString &to);
+    VoidResult rename(const QString &from, const QString &to);
     Result<UserProfile> duplicate(const QString &from, const QString &to);
-    Status remove(const QString &name);
+    VoidResult remove(const QString &name);
 
 signals:
     void profilesChanged();
 
 private:
-    Status checkNewName(const QString &name) const;
+    VoidResult checkNewName(const QString &name) const;
 
     QString m_directory;
 };

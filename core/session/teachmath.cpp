@@ -11,7 +11,7 @@ namespace spoonbot::session {
 
 namespace {
 
-Status withinLimits(const RobotModel &model, const JointVector &qDeg, const std::string &pose)
+VoidResult withinLimits(const RobotModel &model, const JointVector &qDeg, const std::string &pose)
 {
     for (int j = 0; j < kJointCount; ++j) {
         const JointLimits &l = model.limits[static_cast<std::size_t>(j)];
@@ -53,21 +53,21 @@ Result<JointVector> jogSpoon(const RobotModel &model, const JointVector &fromDeg
     return ik.cartToJnt(SpoonTarget{pose.tipMm + jogStepMm(direction, pose.tipMm, stepMm), levelPitchDeg}, fromDeg);
 }
 
-Status validateProfile(const RobotModel &model, const UserProfile &profile)
+VoidResult validateProfile(const RobotModel &model, const UserProfile &profile)
 {
     if (profile.homeDeg) {
-        if (Status s = withinLimits(model, *profile.homeDeg, "home"); !s)
+        if (VoidResult s = withinLimits(model, *profile.homeDeg, "home"); !s)
             return s;
     }
     if (profile.mouthDeg) {
-        if (Status s = withinLimits(model, *profile.mouthDeg, "mouth"); !s)
+        if (VoidResult s = withinLimits(model, *profile.mouthDeg, "mouth"); !s)
             return s;
     }
     for (int b = 0; b < kBowlCount; ++b) {
         if (!profile.bowlTaught(b))
             continue;
         const std::string name = "bowl " + std::to_string(b + 1);
-        if (Status s = withinLimits(model, *profile.bowls[static_cast<std::size_t>(b)].above.jointsDeg, name); !s)
+        if (VoidResult s = withinLimits(model, *profile.bowls[static_cast<std::size_t>(b)].above.jointsDeg, name); !s)
             return s;
     }
     if (!profile.canFeed())

@@ -24,6 +24,6 @@ Result<JointVector> jogSpoon(const RobotModel &model, const JointVector &fromDeg
 
 //! A profile may take the edited pose if every taught pose is within the joint limits and,
 //! once home, mouth and a bowl are taught, the cycle to every taught bowl plans.
-Status validateProfile(const RobotModel &model, const UserProfile &profile);
+VoidResult validateProfile(const RobotModel &model, const UserProfile &profile);
 
 } // namespace spoonbot::session

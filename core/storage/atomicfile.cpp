@@ -70,7 +70,7 @@ int removeStaleMatching(const QString &directory, const QString &targetPattern)
 
 } // namespace
 
-Status writeFileAtomically(const QString &path, const QByteArray &bytes, const QString &what)
+VoidResult writeFileAtomically(const QString &path, const QByteArray &bytes, const QString &what)
 {
     removeStaleSaveFiles(path);
     QSaveFile file(path);

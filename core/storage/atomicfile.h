@@ -13,7 +13,7 @@ namespace spoonbot {
 //! fsync), renames it over `path` and fsyncs the directory. On failure the old file is
 //! untouched and the error reads "cannot save <what> to <path>: <OS reason>": DiskFull when
 //! the disk or the file-size limit is full, Io otherwise. Stale temps of `path` go first.
-Status writeFileAtomically(const QString &path, const QByteArray &bytes, const QString &what);
+VoidResult writeFileAtomically(const QString &path, const QByteArray &bytes, const QString &what);
 
 //! Removes the `<path>.XXXXXX` temp files that killed saves of `path` left [count removed].
 int removeStaleSaveFiles(const QString &path);

@@ -48,7 +48,7 @@ double rateLimit(const JointLimits &limits, int order)
     }
 }
 
-Status checkFinite(const TrajectoryInput &in)
+VoidResult checkFinite(const TrajectoryInput &in)
 {
     for (int i = 0; i < kJointCount; ++i) {
         const auto bad = [&](const std::string &what, double value, const char *unit) {
@@ -87,7 +87,7 @@ Status checkFinite(const TrajectoryInput &in)
     return Done{};
 }
 
-Status checkLimits(const TrajectoryInput &in)
+VoidResult checkLimits(const TrajectoryInput &in)
 {
     for (int i = 0; i < kJointCount; ++i) {
         const JointLimits &l = in.limits[static_cast<std::size_t>(i)];
@@ -109,7 +109,7 @@ Status checkLimits(const TrajectoryInput &in)
     return Done{};
 }
 
-Status checkPositions(const TrajectoryInput &in)
+VoidResult checkPositions(const TrajectoryInput &in)
 {
     for (int i = 0; i < kJointCount; ++i) {
         const JointLimits &l = in.limits[static_cast<std::size_t>(i)];
@@ -128,7 +128,7 @@ Status checkPositions(const TrajectoryInput &in)
     return Done{};
 }
 
-Status checkBoundaryRates(const TrajectoryInput &in)
+VoidResult checkBoundaryRates(const TrajectoryInput &in)
 {
     for (int i = 0; i < kJointCount; ++i) {
         for (int m = 1; m <= 3; ++m) {
@@ -150,7 +150,7 @@ Status checkBoundaryRates(const TrajectoryInput &in)
 //! Lowest order whose conditions include derivative m at that end.
 int minimumOrderFor(bool atStart, int m) { return atStart ? 2 * m : 2 * m + 1; }
 
-Status checkBoundaryFeasible(const TrajectoryInput &in)
+VoidResult checkBoundaryFeasible(const TrajectoryInput &in)
 {
     const ProfileSpec &p = in.profile;
     const bool polynomial = p.kind == ProfileKind::Polynomial;
@@ -178,15 +178,15 @@ Status checkBoundaryFeasible(const TrajectoryInput &in)
 
 } // namespace
 
-Status validateInput(const TrajectoryInput &in)
+VoidResult validateInput(const TrajectoryInput &in)
 {
-    if (Status s = checkFinite(in); !s)
+    if (VoidResult s = checkFinite(in); !s)
         return s;
     if (in.durationS && !(*in.durationS > 0.0)) {
         return fail(ErrorCode::InvalidArgument, -1,
                     "duration is " + formatNumber(*in.durationS, 6) + " s; must be > 0");
     }
-    if (Status s = checkLimits(in); !s)
+    if (VoidResult s = checkLimits(in); !s)
         return s;
     if (in.profile.kind == ProfileKind::Polynomial
         && (in.profile.order < 1 || in.profile.order > kMaxPolynomialOrder)) {
@@ -194,9 +194,9 @@ Status validateInput(const TrajectoryInput &in)
                     "polynomial order is " + std::to_string(in.profile.order) + "; must be 1.."
                         + std::to_string(kMaxPolynomialOrder));
     }
-    if (Status s = checkPositions(in); !s)
+    if (VoidResult s = checkPositions(in); !s)
         return s;
-    if (Status s = checkBoundaryRates(in); !s)
+    if (VoidResult s = checkBoundaryRates(in); !s)
         return s;
     return checkBoundaryFeasible(in);
 }

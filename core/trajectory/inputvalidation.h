@@ -11,6 +11,6 @@ namespace spoonbot {
 //! out of 1..kMaxPolynomialOrder (InvalidArgument), start/goal outside the position limits
 //! and boundary rates above the rate limits (JointLimit), boundary conditions the profile
 //! cannot meet (Infeasible). Messages name the joint (1-based), quantity, value and unit.
-Status validateInput(const TrajectoryInput &input);
+VoidResult validateInput(const TrajectoryInput &input);
 
 } // namespace spoonbot

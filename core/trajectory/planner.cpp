@@ -64,7 +64,7 @@ Result<double> minimumDurationS(const TrajectoryInput &in, const LimitScales &k,
 
 Result<Trajectory> planTrajectory(const TrajectoryInput &input)
 {
-    if (Status valid = validateInput(input); !valid)
+    if (VoidResult valid = validateInput(input); !valid)
         return valid.error();
     const LimitScales k = limitScales(input);
     NormalisedShape shaped;

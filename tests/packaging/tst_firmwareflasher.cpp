@@ -11,7 +11,7 @@
 
 #include <optional>
 
-using spoonbot::Status;
+using spoonbot::VoidResult;
 using spoonbot::flash::FirmwareFlasher;
 using spoonbot::flash::FlashFailure;
 using spoonbot::flash::FlashRequest;
@@ -23,7 +23,7 @@ namespace {
 
 struct Outcome
 {
-    std::optional<Status> status;
+    std::optional<VoidResult> status;
     FlashFailure failure = FlashFailure::Other;
     QString output;
     int finishedCount = 0;
@@ -38,7 +38,7 @@ Outcome flash(const FlashRequest &request, const QByteArray &path, void (*whileR
     FirmwareFlasher flasher;
     Outcome outcome;
     QObject::connect(&flasher, &FirmwareFlasher::output, [&](const QString &text) { outcome.output += text; });
-    QObject::connect(&flasher, &FirmwareFlasher::finished, [&](const Status &status) {
+    QObject::connect(&flasher, &FirmwareFlasher::finished, [&](const VoidResult &status) {
         outcome.status = status;
         ++outcome.finishedCount;
     });

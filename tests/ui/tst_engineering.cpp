@@ -301,7 +301,7 @@ private slots:
     void exportToAMissingDirectoryNamesThePath()
     {
         EngineeringScreen screen(defaultRobotModel());
-        const Status status = screen.exportCsv("/nonexistent-dir/curves.csv");
+        const VoidResult status = screen.exportCsv("/nonexistent-dir/curves.csv");
         QVERIFY(!status.ok());
         QCOMPARE(status.error().code, ErrorCode::Io);
         QVERIFY(QString::fromStdString(status.error().message).contains("/nonexistent-dir/curves.csv"));

@@ -141,7 +141,7 @@ void TestView3dPlayback::livePosePausesPlayback()
 void TestView3dPlayback::invalidPlanIsRefused()
 {
     const auto sampler = [](double) { return JointVector::Zero().eval(); };
-    const Status zero = m_view->setPlan(0.0, sampler);
+    const VoidResult zero = m_view->setPlan(0.0, sampler);
     QVERIFY(!zero.ok());
     QCOMPARE(zero.error().code, ErrorCode::InvalidArgument);
     QVERIFY2(QString::fromStdString(zero.error().message).contains("duration is 0"), zero.error().message.c_str());

@@ -137,7 +137,7 @@ void CaregiverScreen::buildWayBack(QHBoxLayout *row)
     // Offered instead of Feed after a stop left the spoon on its way (at the bowl, in
     // transit, at the mouth), until it is home again.
     const auto wayBackButton = [this, row](const QString &text, const QString &tip, int stretch,
-                                           Status (session::FeedingSession::*how)()) {
+                                           VoidResult (session::FeedingSession::*how)()) {
         auto *button = new QPushButton(text, this);
         button->setAccessibleName(text);
         button->setToolTip(tip);
@@ -270,7 +270,7 @@ void CaregiverScreen::step(int delta)
 
 void CaregiverScreen::feed() { showOutcome(m_session.feed(m_bowl), tr("Feed could not start. %1 Teach the poses again on the Teach screen.")); }
 
-void CaregiverScreen::showOutcome(const Status &status, const QString &failedText)
+void CaregiverScreen::showOutcome(const VoidResult &status, const QString &failedText)
 {
     m_lastError = status ? QString() : failedText.arg(plainMoveError(status.error()));
     m_reason->setToolTip(status ? QString() : QString::fromStdString(status.error().message));

@@ -69,7 +69,7 @@ private:
     void feed();
     //! Shows `failedText` (with %1 = the reason in plain words, the exact one in the tooltip)
     //! if `status` failed, else clears it.
-    void showOutcome(const Status &status, const QString &failedText);
+    void showOutcome(const VoidResult &status, const QString &failedText);
     void activate();
     void focusPrimary();
     void step(int delta);

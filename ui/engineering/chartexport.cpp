@@ -17,7 +17,7 @@ Error cannotWrite(const QString &path, const QString &what)
     return Error{ErrorCode::Io, (path + QStringLiteral(": cannot write the ") + what).toStdString()};
 }
 
-Status savePng(QWidget &widget, const QString &path, const PlotSize &size)
+VoidResult savePng(QWidget &widget, const QString &path, const PlotSize &size)
 {
     QImage image(size.pixels, QImage::Format_ARGB32_Premultiplied);
     image.setDevicePixelRatio(size.scale);
@@ -28,7 +28,7 @@ Status savePng(QWidget &widget, const QString &path, const PlotSize &size)
     return Done{};
 }
 
-Status saveSvg(QWidget &widget, const QString &path, const QString &title)
+VoidResult saveSvg(QWidget &widget, const QString &path, const QString &title)
 {
     QSvgGenerator svg;
     svg.setFileName(path);
@@ -49,7 +49,7 @@ Status saveSvg(QWidget &widget, const QString &path, const QString &title)
 
 } // namespace
 
-Status plotCurves(const std::vector<ComparisonCurve> &curves, const JointMask &shown, const QString &path,
+VoidResult plotCurves(const std::vector<ComparisonCurve> &curves, const JointMask &shown, const QString &path,
                   const PlotSize &size, const QString &title)
 {
     const QString suffix = QFileInfo(path).suffix().toLower();

@@ -22,7 +22,7 @@ struct PlotSize
 //! Renders `curves` (the joints flagged in `shown`) into `path`, PNG or SVG by its suffix.
 //! InvalidArgument for another suffix or a size below 1 px, Io naming the path if it cannot
 //! be written.
-Status plotCurves(const std::vector<ComparisonCurve> &curves, const JointMask &shown, const QString &path,
+VoidResult plotCurves(const std::vector<ComparisonCurve> &curves, const JointMask &shown, const QString &path,
                   const PlotSize &size, const QString &title);
 
 } // namespace spoonbot

@@ -100,7 +100,7 @@ QWidget *EngineeringScreen::buildActions()
         QString text;
         QString filter;
         QString suffix;
-        std::function<Status(const QString &)> write;
+        std::function<VoidResult(const QString &)> write;
     } exports[] = {
         {tr("Export CSV…"), tr("CSV samples (*.csv)"), QStringLiteral("csv"), [this](const QString &p) { return exportCsv(p); }},
         {tr("Export JSON…"), tr("JSON samples and metrics (*.json)"), QStringLiteral("json"),
@@ -199,7 +199,7 @@ void EngineeringScreen::requestExecution()
     emit executeRequested(executable);
 }
 
-void EngineeringScreen::showRunResult(const Status &result)
+void EngineeringScreen::showRunResult(const VoidResult &result)
 {
     // The link's one check that a move can fix: the plan starts away from where the arm is.
     const bool offStart = !result && result.error().code == ErrorCode::Infeasible && result.error().joint >= 0;
@@ -215,7 +215,7 @@ void EngineeringScreen::showRunResult(const Status &result)
                                : tr("The robot refused the curve: %1").arg(why));
 }
 
-void EngineeringScreen::showMoveToStartResult(const Status &result)
+void EngineeringScreen::showMoveToStartResult(const VoidResult &result)
 {
     m_status->setText(result ? tr("Moving the arm gently to the start of %1…").arg(m_runCurve->currentText())
                              : tr("The arm cannot move to the start: %1").arg(QString::fromStdString(result.error().message)));
@@ -227,17 +227,17 @@ void EngineeringScreen::showAtStart()
     m_status->setText(tr("The arm is at the start of %1. Press Run on robot.").arg(m_runCurve->currentText()));
 }
 
-Status EngineeringScreen::exportCsv(const QString &path) const
+VoidResult EngineeringScreen::exportCsv(const QString &path) const
 {
     return saveSamplesCsv(m_comparison->curves(), path);
 }
 
-Status EngineeringScreen::exportJson(const QString &path) const
+VoidResult EngineeringScreen::exportJson(const QString &path) const
 {
     return saveSamplesJson(m_comparison->curves(), path);
 }
 
-Status EngineeringScreen::exportCharts(const QString &path)
+VoidResult EngineeringScreen::exportCharts(const QString &path)
 {
     // The charts as laid out on screen, at twice the pixels: sharp in a report.
     const PlotSize size{m_charts->size() * kChartPictureScale, double(kChartPictureScale)};
@@ -245,7 +245,7 @@ Status EngineeringScreen::exportCharts(const QString &path)
 }
 
 void EngineeringScreen::exportWithDialog(const QString &filter, const QString &suffix,
-                                         const std::function<Status(const QString &)> &write)
+                                         const std::function<VoidResult(const QString &)> &write)
 {
     QFileDialog dialog(this, tr("Export"), m_exportDir, filter);
     dialog.setAcceptMode(QFileDialog::AcceptSave);
@@ -259,7 +259,7 @@ void EngineeringScreen::exportWithDialog(const QString &filter, const QString &s
     report(write(path), tr("Wrote %1.").arg(path));
 }
 
-void EngineeringScreen::report(const Status &status, const QString &done)
+void EngineeringScreen::report(const VoidResult &status, const QString &done)
 {
     m_status->setText(status ? done : QString::fromStdString(status.error().message));
 }

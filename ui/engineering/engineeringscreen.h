@@ -48,11 +48,11 @@ public:
     QString statusText() const;
 
     //! The charted samples of every curve as spoonbot.samples/1 CSV / JSON; Io on failure.
-    Status exportCsv(const QString &path) const;
-    Status exportJson(const QString &path) const;
+    VoidResult exportCsv(const QString &path) const;
+    VoidResult exportJson(const QString &path) const;
     //! The four charts as one picture, PNG or SVG by the path's suffix: as on screen without
     //! the hover read-out, the PNG at kChartPictureScale times the screen's pixels.
-    Status exportCharts(const QString &path);
+    VoidResult exportCharts(const QString &path);
 
     static constexpr int kChartPictureScale = 2; //!< device pixel ratio of exported pictures
 
@@ -65,9 +65,9 @@ public slots:
     void setMeasured(const QVector<spoonbot::MeasuredSample> &samples);
     //! What became of the last executeRequested(): ok, or why the robot refused it (the link's
     //! or the session's error); a plan that does not start where the arm is offers Move to start.
-    void showRunResult(const spoonbot::Status &result);
+    void showRunResult(const spoonbot::VoidResult &result);
     //! What became of the last moveToStartRequested(): refused, or the arm is on its way.
-    void showMoveToStartResult(const spoonbot::Status &result);
+    void showMoveToStartResult(const spoonbot::VoidResult &result);
     //! The arm reached the start of the chosen curve: Run can follow.
     void showAtStart();
     //! The paper's Table VII move: joint 5, -101 deg -> 0.5 deg in 6 s, parabolic, cubic, septic, nonic.
@@ -86,8 +86,8 @@ private:
     //! The plan of the curve chosen to run, if it planned.
     const JointPlan *chosenPlan() const;
     //! Asks for a file, proposing "<profiles>-<date>.<suffix>", and writes it with `write`.
-    void exportWithDialog(const QString &filter, const QString &suffix, const std::function<Status(const QString &)> &write);
-    void report(const Status &status, const QString &done);
+    void exportWithDialog(const QString &filter, const QString &suffix, const std::function<VoidResult(const QString &)> &write);
+    void report(const VoidResult &status, const QString &done);
 
     ComparisonModel *m_comparison = nullptr;
     CompareInputsPanel *m_inputs = nullptr;

@@ -72,7 +72,7 @@ QWidget *SettingsScreen::buildConnection()
     connect(connectButton, &QPushButton::clicked, this, &SettingsScreen::connectChosen);
     connect(disconnectButton, &QPushButton::clicked, &m_context.link(), &link::RobotLink::disconnectFrom);
     connect(m_flashButton, &QPushButton::clicked, this, &SettingsScreen::flashChosen);
-    connect(&m_flasher, &flash::FirmwareFlasher::finished, this, [this](const Status &status) {
+    connect(&m_flasher, &flash::FirmwareFlasher::finished, this, [this](const VoidResult &status) {
         m_flashButton->setEnabled(true);
         if (status)
             m_message->say(tr("Firmware written. Press Connect."));
@@ -191,7 +191,7 @@ bool SettingsScreen::applyTable()
             return false;
         }
     }
-    Status s = m_context.config().setModel(model);
+    VoidResult s = m_context.config().setModel(model);
     if (s) {
         QDir().mkpath(QFileInfo(robotFilePath()).absolutePath());
         s = m_context.config().save(robotFilePath());

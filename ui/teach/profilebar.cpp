@@ -95,7 +95,7 @@ void ProfileBar::rename()
     const QString to = QInputDialog::getText(this, tr("Rename profile"), tr("New name:"), QLineEdit::Normal, from);
     if (from.isEmpty() || to.isEmpty() || to == from)
         return;
-    if (Status s = m_context.profiles().rename(from, to); !s) {
+    if (VoidResult s = m_context.profiles().rename(from, to); !s) {
         emit message(QString::fromStdString(s.error().message), true);
         return;
     }
@@ -127,7 +127,7 @@ void ProfileBar::remove()
         QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
     if (answer != QMessageBox::Yes)
         return;
-    if (Status s = m_context.profiles().remove(name); !s) {
+    if (VoidResult s = m_context.profiles().remove(name); !s) {
         emit message(QString::fromStdString(s.error().message), true);
         return;
     }

@@ -67,7 +67,7 @@ TeachScreen::TeachScreen(session::AppContext &context, QWidget *parent)
     session::FeedingSession &s = context.session();
     connect(m_jog, &JogPanel::targetChanged, this, [this](const JointVector &target) {
         // A move that starts answers the last message: it is no longer news.
-        if (Status st = m_context.session().moveTo(target); !st)
+        if (VoidResult st = m_context.session().moveTo(target); !st)
             refused(tr("The arm cannot move now."), st.error());
         else
             m_message->clear();
@@ -175,12 +175,12 @@ bool TeachScreen::savePose(Slot slot)
         break;
     }
     }
-    if (Status valid = session::validateProfile(m_context.config().model(), candidate); !valid) {
+    if (VoidResult valid = session::validateProfile(m_context.config().model(), candidate); !valid) {
         say(tr("Not saved as %1: the pose does not work for feeding. See Details.").arg(what), true,
             QString::fromStdString(valid.error().message));
         return false;
     }
-    if (Status saved = m_context.profiles().save(candidate); !saved) {
+    if (VoidResult saved = m_context.profiles().save(candidate); !saved) {
         // The session keeps the profile as it is on disk.
         say(tr("The %1 pose was not saved: %2. The previous poses are kept.").arg(what, plainSaveReason(saved.error())),
             true, QString::fromStdString(saved.error().message));
@@ -198,7 +198,7 @@ void TeachScreen::moveTo(const std::optional<JointVector> &poseDeg, const QStrin
         return;
     }
     m_jog->setPose(*poseDeg);
-    if (Status s = m_context.session().moveTo(*poseDeg); !s)
+    if (VoidResult s = m_context.session().moveTo(*poseDeg); !s)
         refused(tr("Cannot move to %1.").arg(name), s.error());
     else
         m_message->clear();

@@ -91,7 +91,7 @@ void ArmView3D::setPath(const std::vector<Eigen::Vector3d> &tipPathMm)
     m_viewport->setInput(input);
 }
 
-Status ArmView3D::setPlan(double durationS, PlanSampler sampler)
+VoidResult ArmView3D::setPlan(double durationS, PlanSampler sampler)
 {
     if (!std::isfinite(durationS) || durationS <= 0.0)
         return Error{ErrorCode::InvalidArgument,

@@ -54,7 +54,7 @@ public:
     //! A plan to play back: duration [s] > 0 and its sampler. Sets the tip path and the
     //! start/goal ghosts from the plan and puts the scrubber at 0 s. InvalidArgument (and
     //! nothing changes) if the duration is not finite and > 0 or the sampler is empty.
-    Status setPlan(double durationS, PlanSampler sampler);
+    VoidResult setPlan(double durationS, PlanSampler sampler);
     //! Removes the plan, its path, its ghosts and hides the playback controls.
     void clearPlan();
 

@@ -53,9 +53,9 @@ private slots:
 
     void statusCarriesDone()
     {
-        const Status done = Done{};
+        const VoidResult done = Done{};
         QVERIFY(done.ok());
-        const Status failed = Error{ErrorCode::Io, "cannot write /x"};
+        const VoidResult failed = Error{ErrorCode::Io, "cannot write /x"};
         QVERIFY(!failed);
     }
 };

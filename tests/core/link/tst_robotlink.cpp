@@ -195,7 +195,7 @@ private slots:
             return s;
         };
         QSignalSpy errors(&bench.link, &RobotLink::errorOccurred);
-        const Status status = bench.link.execute(plan);
+        const VoidResult status = bench.link.execute(plan);
         QVERIFY(!status.ok());
         QVERIFY(status.error().code == ErrorCode::JointLimit);
         QCOMPARE(status.error().joint, joint);
@@ -224,7 +224,7 @@ private slots:
         bench.run(200); // a STATUS reports the powered servos
         JointVector start = awayFromHome();
         start[0] += joint1OffsetDeg;
-        const Status status = bench.link.execute(plannedMove(bench.model, start, awayFromHome(), 1.0));
+        const VoidResult status = bench.link.execute(plannedMove(bench.model, start, awayFromHome(), 1.0));
         QVERIFY(!status.ok());
         QVERIFY(status.error().code == ErrorCode::Infeasible);
         QCOMPARE(status.error().joint, 0);

@@ -148,7 +148,7 @@ private slots:
         QTemporaryDir dir;
         RobotModel bad = defaultRobotModel();
         bad.limits[3].maxJerkDegS3 = 0.0;
-        const Status s = saveRobotModel(bad, dir.filePath("bad.json"));
+        const VoidResult s = saveRobotModel(bad, dir.filePath("bad.json"));
         QCOMPARE(codeOf(s.error()), QString("config_invalid"));
         QVERIFY(!QFile::exists(dir.filePath("bad.json")));
     }
@@ -182,7 +182,7 @@ private slots:
         QCOMPARE(changed.count(), 1);
         QVERIFY(sameModel(store.model(), oddModel()));
 
-        const Status s = store.load(badPath);
+        const VoidResult s = store.load(badPath);
         QCOMPARE(codeOf(s.error()), QString("config_invalid"));
         QVERIFY2(s.error().message.find("joints[0].limits.max_velocity_deg_s is -461") != std::string::npos,
                  s.error().message.c_str());

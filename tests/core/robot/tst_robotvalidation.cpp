@@ -191,7 +191,7 @@ private slots:
         RobotModel m = defaultRobotModel();
         m.limits[0].minDeg = 0.0;
         m.limits[0].maxDeg = 330.0;
-        const Status s = validateRobotModel(m);
+        const VoidResult s = validateRobotModel(m);
         QVERIFY(!s);
         QCOMPARE(s.error().message, std::string("joints[0].limits.max_deg is 330 deg; the firmware accepts -320 to 320 deg"));
         QCOMPARE(s.error().joint, 0);

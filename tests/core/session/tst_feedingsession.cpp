@@ -55,7 +55,7 @@ private slots:
         connect(&session, &FeedingSession::progressChanged, this, [&](double f) { progress.push_back(f); });
         QSignalSpy finished(&session, &FeedingSession::cycleFinished);
 
-        const Status fed = session.feed(0);
+        const VoidResult fed = session.feed(0);
         QVERIFY2(fed.ok(), fed.ok() ? "" : fed.error().message.c_str());
         QCOMPARE(session.state(), SessionState::Moving);
         if (dwellS == 0.0) {
@@ -241,7 +241,7 @@ private slots:
 
         JointVector outside = c;
         outside[2] = 95.0;
-        const Status refused = session.moveTo(outside);
+        const VoidResult refused = session.moveTo(outside);
         QCOMPARE(refused.error().code, ErrorCode::JointLimit);
         QCOMPARE(refused.error().joint, 2);
     }

@@ -176,7 +176,7 @@ private slots:
         QVERIFY2(message.startsWith(path), qPrintable(message));
         QVERIFY2(message.contains(mentions), qPrintable(message));
 
-        Status saved = store.save(test::taughtProfile());
+        VoidResult saved = store.save(test::taughtProfile());
         QVERIFY(!saved.ok());
         QCOMPARE(saved.error().code, ErrorCode::Io);
         QVERIFY(QString::fromStdString(saved.error().message).contains(QStringLiteral("was kept")));

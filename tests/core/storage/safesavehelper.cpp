@@ -44,7 +44,7 @@ bool becomeUnprivileged()
 
 int saveOnce(const test::Saver &saver, const QString &dir, int variant)
 {
-    const Status s = saver.save(dir, variant);
+    const VoidResult s = saver.save(dir, variant);
     if (s)
         return 0;
     std::printf("%s\n", s.error().toString().c_str());

@@ -22,9 +22,9 @@ struct Saver
 {
     QString name;                                               //!< table row, helper argument
     QString fileName;                                           //!< the saved file in the directory
-    std::function<Status(const QString &dir, int variant)> save;
+    std::function<VoidResult(const QString &dir, int variant)> save;
     std::function<QByteArray(int variant)> bytes;               //!< exactly what save() writes
-    std::function<Status(const QString &dir)> reopen;           //!< the next open, as the app does it
+    std::function<VoidResult(const QString &dir)> reopen;           //!< the next open, as the app does it
 };
 
 inline session::UserProfile profileVariant(int variant)
@@ -69,7 +69,7 @@ inline std::vector<ComparisonCurve> curvesVariant(int variant)
 
 inline QString in(const QString &dir, const QString &fileName) { return QDir(dir).filePath(fileName); }
 
-inline Status ok(bool loaded) { return loaded ? Status(Done{}) : Status(Error{ErrorCode::Io, "does not load"}); }
+inline VoidResult ok(bool loaded) { return loaded ? VoidResult(Done{}) : VoidResult(Error{ErrorCode::Io, "does not load"}); }
 
 inline const std::vector<Saver> &savers()
 {
