@@ -5,6 +5,7 @@ add_library(spoonbot_common STATIC
     numberformat.cpp numberformat.h
     quantity.cpp quantity.h
     peak.h
+    polynomial.h
     types.h
 )
 target_include_directories(spoonbot_common PUBLIC ${PROJECT_SOURCE_DIR}/core)

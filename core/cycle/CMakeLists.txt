@@ -13,7 +13,6 @@ add_library(spoonbot_cycle STATIC
     motionpeaks.cpp motionpeaks.h
     planlimits.cpp planlimits.h
     planmetrics.cpp planmetrics.h
-    polynomialroots.cpp polynomialroots.h
     posesfile.cpp posesfile.h
     quinticpiece.cpp quinticpiece.h
     viaplanner.cpp viaplanner.h

@@ -1,6 +1,6 @@
 #include "cycle/motionpeaks.h"
 
-#include "cycle/polynomialroots.h"
+#include "common/polynomial.h"
 #include "trajectory/peaksearch.h"
 
 #include <cmath>
@@ -10,6 +10,10 @@
 namespace spoonbot {
 
 namespace {
+
+//! A quintic's first derivative (a quartic) and the ones below it, and their roots.
+using QuinticPolynomial = Polynomial<5>;
+using QuinticRoots = UnitRoots<5>;
 
 //! Signed value of quantity `which` (0 = q, 1 = -q, 2 = |v|, 3 = |a|, 4 = |j|).
 double quantityOf(const JointSample &s, int which)
@@ -29,7 +33,7 @@ JointSample jointOf(const JointState &s, int joint)
 }
 
 //! Largest of sign * p at 0, 1 and the candidates, scaled by `unit`, as a peak in local time.
-Peak largestOf(const SmallPolynomial &p, const RootList &candidates, double sign, double unit, double durationS)
+Peak largestOf(const QuinticPolynomial &p, const QuinticRoots &candidates, double sign, double unit, double durationS)
 {
     Peak best{sign * p.at(0.0), 0.0};
     const auto consider = [&](double tau) {
@@ -45,7 +49,7 @@ Peak largestOf(const SmallPolynomial &p, const RootList &candidates, double sign
 }
 
 //! Peak of |p| from the peaks of p and -p.
-Peak largestMagnitude(const SmallPolynomial &p, const RootList &candidates, double unit, double durationS)
+Peak largestMagnitude(const QuinticPolynomial &p, const QuinticRoots &candidates, double unit, double durationS)
 {
     const Peak high = largestOf(p, candidates, 1.0, unit, durationS);
     const Peak low = largestOf(p, candidates, -1.0, unit, durationS);
@@ -53,25 +57,25 @@ Peak largestMagnitude(const SmallPolynomial &p, const RootList &candidates, doub
 }
 
 //! Exact peaks of a quintic: every extremum of q, v, a, j lies at an end or at a root of the
-//! next derivative, and those roots follow down the derivative chain (polynomialroots.h).
+//! next derivative, and those roots follow down the derivative chain (common/polynomial.h).
 MotionPeaks quinticPeaks(const QuinticPiece &piece)
 {
     const double durationS = piece.durationS();
     const double inv = 1.0 / durationS;
     MotionPeaks peaks;
     for (int joint = 0; joint < kJointCount; ++joint) {
-        SmallPolynomial dq; // dq/dtau, a quartic
+        QuinticPolynomial dq; // dq/dtau, a quartic
         dq.degree = 4;
         for (int k = 1; k <= 5; ++k)
             dq.c[static_cast<std::size_t>(k - 1)] = k * piece.coefficient(k, joint);
-        const SmallPolynomial d2q = dq.derivative();
-        const SmallPolynomial d3q = d2q.derivative();
-        const SmallPolynomial d4q = d3q.derivative();
-        const RootList none;
-        const RootList r4 = rootsInUnitInterval(d4q, none);
-        const RootList r3 = rootsInUnitInterval(d3q, r4);
-        const RootList r2 = rootsInUnitInterval(d2q, r3);
-        const RootList r1 = rootsInUnitInterval(dq, r2);
+        const QuinticPolynomial d2q = dq.derivative();
+        const QuinticPolynomial d3q = d2q.derivative();
+        const QuinticPolynomial d4q = d3q.derivative();
+        const QuinticRoots none;
+        const QuinticRoots r4 = rootsInUnitInterval(d4q, none);
+        const QuinticRoots r3 = rootsInUnitInterval(d3q, r4);
+        const QuinticRoots r2 = rootsInUnitInterval(d2q, r3);
+        const QuinticRoots r1 = rootsInUnitInterval(dq, r2);
         const auto u = static_cast<std::size_t>(joint);
         peaks.highest[u] = Peak{-INFINITY, 0.0};
         peaks.lowest[u] = Peak{INFINITY, 0.0};

@@ -1,6 +1,7 @@
 #include "trajectory/metrics.h"
 
 #include "common/numberformat.h"
+#include "common/polynomial.h"
 #include "trajectory/peaksearch.h"
 
 #include <array>
@@ -46,80 +47,29 @@ int firstStep(const JointSample &profile, const TrajectoryInput &in, int joint, 
 }
 
 //! Interior roots, ascending, of one derivative of a polynomial joint in x = t / T.
-struct Roots
-{
-    std::array<double, kMaxCoefficients> x{};
-    int count = 0;
-};
+using Roots = UnitRoots<kMaxCoefficients>;
 //! Per quantity (q, v, a, j): interior roots of its derivative, where its extrema lie.
 using CriticalPoints = std::array<Roots, 4>;
 
-double hornerAt(const double *a, int degree, double x)
-{
-    double p = 0.0;
-    for (int k = degree; k >= 0; --k)
-        p = p * x + a[k];
-    return p;
-}
-
-//! The root in [l, r] of p (monotone there, p(l) p(r) < 0): Newton kept inside the bracket,
-//! bisection when it would leave it; dp is p's derivative.
-double bracketedRoot(const double *p, const double *dp, int degree, double l, double r, double pl)
-{
-    double x = 0.5 * (l + r);
-    for (int it = 0; it < 100 && r - l > 1e-15; ++it) {
-        const double f = hornerAt(p, degree, x);
-        if (f == 0.0)
-            return x;
-        if ((f < 0.0) == (pl < 0.0))
-            l = x;
-        else
-            r = x;
-        const double slope = hornerAt(dp, degree - 1, x);
-        const double newton = slope != 0.0 ? x - f / slope : l - 1.0;
-        const double next = newton > l && newton < r ? newton : 0.5 * (l + r);
-        if (std::abs(next - x) < 1e-16)
-            return next;
-        x = next;
-    }
-    return x;
-}
-
-//! The roots of every derivative of q^(1..4) on (0, 1), isolated by the derivative chain: a
-//! derivative is monotone between neighbouring roots of the next one, so each sign change
-//! there brackets exactly one root. Exact up to rounding, no sampling.
+//! The roots of every derivative of q^(1..4) on (0, 1), isolated by the derivative chain
+//! (common/polynomial.h). Exact up to rounding, no sampling.
 CriticalPoints criticalPointsOf(const Trajectory &tr, int joint)
 {
     const std::vector<double> perSecond = tr.coefficients(joint).value();
     const int n = static_cast<int>(perSecond.size()) - 1;
-    // d[m] = coefficients of d^m q / dx^m, degree n - m.
-    std::array<std::array<double, kMaxCoefficients>, kMaxCoefficients> d{};
+    // d[m] = d^m q / dx^m, degree n - m.
+    std::array<Polynomial<kMaxCoefficients>, kMaxCoefficients> d{};
+    d[0].degree = n;
     double scale = 1.0;
     for (int k = 0; k <= n; ++k, scale *= tr.durationS())
-        d[0][static_cast<std::size_t>(k)] = perSecond[static_cast<std::size_t>(k)] * scale;
+        d[0].c[static_cast<std::size_t>(k)] = perSecond[static_cast<std::size_t>(k)] * scale;
     for (int m = 1; m <= n; ++m)
-        for (int k = 0; k <= n - m; ++k)
-            d[static_cast<std::size_t>(m)][static_cast<std::size_t>(k)] =
-                (k + 1) * d[static_cast<std::size_t>(m - 1)][static_cast<std::size_t>(k + 1)];
+        d[static_cast<std::size_t>(m)] = d[static_cast<std::size_t>(m - 1)].derivative();
 
     CriticalPoints critical;
     Roots below; // roots of d[m + 1]: none for the constant d[n]
     for (int m = n - 1; m >= 1; --m) {
-        const double *p = d[static_cast<std::size_t>(m)].data();
-        const int degree = n - m;
-        Roots roots;
-        double l = 0.0;
-        double pl = hornerAt(p, degree, l);
-        for (int b = 0; b <= below.count; ++b) {
-            const double r = b < below.count ? below.x[static_cast<std::size_t>(b)] : 1.0;
-            const double pr = hornerAt(p, degree, r);
-            if (pl == 0.0 && l > 0.0)
-                roots.x[static_cast<std::size_t>(roots.count++)] = l;
-            else if ((pl < 0.0 && pr > 0.0) || (pl > 0.0 && pr < 0.0))
-                roots.x[static_cast<std::size_t>(roots.count++)] = bracketedRoot(p, d[static_cast<std::size_t>(m + 1)].data(), degree, l, r, pl);
-            l = r;
-            pl = pr;
-        }
+        const Roots roots = rootsInUnitInterval(d[static_cast<std::size_t>(m)], below);
         if (m <= 4)
             critical[static_cast<std::size_t>(m - 1)] = roots;
         below = roots;
