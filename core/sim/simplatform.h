@@ -19,6 +19,8 @@ public:
     static constexpr std::uint16_t kEepromBytes = 4096;    //!< [bytes] ATmega2560
 
     std::uint32_t millisNow() override { return m_nowMs; }
+    //! The simulated robot hands each byte over in the millisecond it arrives.
+    std::uint32_t lastByteMillis() override { return m_nowMs; }
     bool send(const std::uint8_t *data, std::uint16_t length) override;
     std::uint16_t sendSpace() override;
     std::uint16_t receiveCapacity() override { return kRxCapacityBytes; }

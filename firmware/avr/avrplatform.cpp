@@ -13,6 +13,11 @@ uint32_t AvrPlatform::millisNow()
     return clockMillis();
 }
 
+uint32_t AvrPlatform::lastByteMillis()
+{
+    return serialLastRxMillis();
+}
+
 bool AvrPlatform::send(const uint8_t *data, uint16_t length)
 {
     return serialWrite(data, length);

@@ -9,6 +9,7 @@ class AvrPlatform final : public fw::Platform
 {
 public:
     uint32_t millisNow() override;
+    uint32_t lastByteMillis() override;
     bool send(const uint8_t *data, uint16_t length) override;
     uint16_t sendSpace() override;
     uint16_t receiveCapacity() override;

@@ -1,7 +1,10 @@
 #include "serial.h"
 
+#include "clock.h"
+
 #include <avr/interrupt.h>
 #include <avr/io.h>
+#include <util/atomic.h>
 
 namespace board {
 namespace {
@@ -14,6 +17,7 @@ static_assert(kSerialRxBufferBytes == 256 && kSerialTxBufferBytes == 256,
 uint8_t s_rxBuffer[kSerialRxBufferBytes];
 volatile uint8_t s_rxHead = 0; // written by the RX ISR
 uint8_t s_rxTail = 0;          // written by the main loop
+volatile uint32_t s_lastRxMs = 0; // [ms] written by the RX ISR
 
 uint8_t s_txBuffer[kSerialTxBufferBytes];
 uint8_t s_txHead = 0;          // written by the main loop
@@ -61,6 +65,13 @@ bool serialWrite(const uint8_t *data, uint16_t length)
     return true;
 }
 
+uint32_t serialLastRxMillis()
+{
+    uint32_t ms = 0;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { ms = s_lastRxMs; }
+    return ms;
+}
+
 } // namespace board
 
 using namespace board;
@@ -68,6 +79,7 @@ using namespace board;
 ISR(USART0_RX_vect)
 {
     const uint8_t byte = UDR0;
+    s_lastRxMs = clockMillis(); // interrupts are off here: the atomic read restores that
     const uint8_t next = static_cast<uint8_t>(s_rxHead + 1);
     // A full ring drops the byte: the host's flow control must prevent this, and the
     // frame CRC turns any loss into a NAK rather than a wrong motion.

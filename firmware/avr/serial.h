@@ -18,6 +18,9 @@ void serialInit();
 //! Next received byte, or -1 when none is waiting.
 int16_t serialRead();
 
+//! clockMillis() when the newest byte arrived (taken in the receive interrupt) [ms].
+uint32_t serialLastRxMillis();
+
 //! Queues all `length` bytes or none of them; returns false if they did not fit.
 bool serialWrite(const uint8_t *data, uint16_t length);
 

@@ -27,7 +27,7 @@ void Controller::receive(uint8_t byte)
     switch (m_decoder.feed(byte)) {
     case proto::FrameDecoder::Result::FrameReady:
         m_heardHost = true;
-        m_lastFrameMs = m_platform.millisNow();
+        m_lastFrameMs = m_platform.lastByteMillis();
         handleFrame(m_decoder.frame());
         break;
     case proto::FrameDecoder::Result::Error:

@@ -12,6 +12,9 @@ class Platform
 public:
     //! Monotonic time since power-up [ms].
     virtual uint32_t millisNow() = 0;
+    //! When the newest received byte arrived [ms]: host silence counts from a frame's last
+    //! byte, not from when the main loop got to it (an IMU read may hold the loop for ms).
+    virtual uint32_t lastByteMillis() = 0;
 
     //! Queue bytes for the host; never blocks. Returns false if they did not fit.
     virtual bool send(const uint8_t *data, uint16_t length) = 0;

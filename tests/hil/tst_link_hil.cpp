@@ -48,11 +48,16 @@ public:
             m_process.waitForFinished(3000);
         }
     }
-    double lastRxUs() const { return m_lastRxUs; }      //!< [us] emulated
+    //! [us] emulated: the earliest the last host byte can have reached the MCU. The harness
+    //! logs when a burst enters the UART's input queue, which delivers it at the baud rate
+    //! (117647 baud with U2X: 85.0 us a byte), so the last byte of an n-byte burst arrives
+    //! at least n bytes' time later.
+    double lastRxUs() const { return m_lastRxUs; }
     double lastPwmChangeUs() const { return m_pulses.lastUs(); } //!< [us] emulated, pulsechanges.h
     double pulseUs(int joint) const { return m_pulses.pulseUs(joint); }
 
 private:
+    static constexpr double kUartByteUs = 10.0 / 117647.0 * 1e6; //!< [us] one 8N1 byte
     void read()
     {
         m_line += m_process.readAllStandardOutput();
@@ -63,7 +68,7 @@ private:
             if (f.value(0) == "pty")
                 m_pty = true;
             else if (f.value(0) == "rx" && f.size() >= 2)
-                m_lastRxUs = f[1].toDouble();
+                m_lastRxUs = f[1].toDouble() + f.value(2).toDouble() * kUartByteUs;
             else if (f.value(0) == "pwm" && f.size() >= 4)
                 m_pulses.add(f[1].toDouble(), f[2].toInt(), f[3].toDouble());
         }
@@ -142,8 +147,9 @@ private slots:
         const double holdMs = (emulator.lastPwmChangeUs() - emulator.lastRxUs()) / 1000.0;
         qInfo("emulator: last host byte -> last pulse change %.1f ms emulated", holdMs);
         QVERIFY(emulator.lastRxUs() > 0.0);
-        // Held from the first tick at or after 300 ms of silence; the tick before it is emitted
-        // one frame later; 2 ms for the firmware's 1 ms clock and the last frame's bytes.
+        // Held from the first tick at or after 300 ms of silence, counted from the last byte's
+        // receive interrupt; the tick before it is emitted one frame later; 2 ms for the
+        // firmware's 1 ms clock.
         QVERIFY2(holdMs <= 300.0 + 20.0 + 2.0, qPrintable(QString::number(holdMs)));
     }
 

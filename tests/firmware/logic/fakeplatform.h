@@ -25,6 +25,7 @@ public:
     FakePlatform() { m_storage.fill(0xFF); }
 
     uint32_t millisNow() override { return nowMs; }
+    uint32_t lastByteMillis() override { return nowMs; } // bytes are fed as they arrive
     bool send(const uint8_t *data, uint16_t length) override
     {
         if (length > sendSpace())
