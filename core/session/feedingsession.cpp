@@ -4,10 +4,14 @@
 
 namespace spoonbot::session {
 
+namespace {
+
 bool atPose(const JointVector &aDeg, const JointVector &bDeg)
 {
     return (aDeg - bDeg).cwiseAbs().maxCoeff() <= kAtPoseToleranceDeg;
 }
+
+} // namespace
 
 FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, QObject *parent)
     : QObject(parent)

@@ -153,9 +153,6 @@ private:
     std::shared_ptr<Motion> m_motion;             //!< the newest motion's handle
 };
 
-//! Within kAtPoseToleranceDeg of each other on every joint.
-bool atPose(const JointVector &aDeg, const JointVector &bDeg);
-
 //! "Ready", "Moving", "Stopped", ... (translated).
 QString displayName(SessionState state);
 
