@@ -1,16 +1,21 @@
 # The host side of the robot link: a Transport (serial port or the simulated robot), the
-# handshake and CONFIG, the one motion gate and the plan streamer. Qt Core and SerialPort,
-# no widgets.
+# frame channel, the handshake and CONFIG, the one motion gate and the plan streamer
+# under the RobotLink façade. Qt Core and SerialPort, no widgets.
 add_library(spoonbot_link STATIC
+    commandgoal.h commandgoal.cpp
     executableplan.h executableplan.cpp
     fixedpoint.h
+    framechannel.h framechannel.cpp
+    handshake.h handshake.cpp
     inflightwindow.h inflightwindow.cpp
     linkconstants.h
     linktypes.h linktypes.cpp
     motiongate.h motiongate.cpp
-    robotlink.h robotlink.cpp robotlinkconfig.cpp robotlinkframes.cpp robotlinkstream.cpp
+    planstreamer.h planstreamer.cpp
+    robotlink.h robotlink.cpp robotlinkframes.cpp
     serialtransport.h serialtransport.cpp
     setpointstream.h setpointstream.cpp
+    statustelemetry.h statustelemetry.cpp
     transport.h
     wireconfig.h wireconfig.cpp
 )

@@ -1,6 +1,7 @@
 #include "link/robotlink.h"
 
 #include "link/linkconstants.h"
+#include "link/motiongate.h"
 #include "ports/portdiscovery.h"
 
 namespace spoonbot::link {
@@ -64,14 +65,16 @@ void RobotLink::fail(LinkErrorKind kind, const QString &message)
 void RobotLink::connectTo(const QString &portName, const RobotModel &model)
 {
     disconnectFrom();
-    if (!acceptModel(model))
+    if (const VoidResult accepted = m_handshake.acceptModel(model); !accepted) {
+        fail(LinkErrorKind::ConfigRejected, QString::fromStdString(accepted.error().message));
         return;
-    m_portName = portName;
-    m_info = LinkInfo{};
-    m_info.portName = portName;
-    m_info.displayName = ports::isSimulatedPort(portName) ? ports::simulatedRobotName() : portName;
+    }
+    const QString displayName = ports::isSimulatedPort(portName) ? ports::simulatedRobotName() : portName;
     m_transport = m_factory(portName);
-    connect(m_transport.get(), &Transport::bytesReceived, this, &RobotLink::onBytes);
+    connect(m_transport.get(), &Transport::bytesReceived, this, [this](const QByteArray &bytes) {
+        m_channel.receive(bytes, [this](const proto::Frame &frame) { onFrame(frame); });
+        pump();
+    });
     connect(m_transport.get(), &Transport::lost, this, [this](const QString &message) {
         fail(LinkErrorKind::PortLost, message);
         closeTransport(message);
@@ -83,17 +86,9 @@ void RobotLink::connectTo(const QString &portName, const RobotModel &model)
         fail(errorKindOf(failure), message);
         return;
     }
-    m_decoder = proto::FrameDecoder();
-    m_counters = LinkCounters{};
     m_telemetry = Telemetry{};
-    m_window.clear();
-    m_helloSeen = false;
-    m_helloRequests = 0;
-    m_configAckedMask = 0;
-    m_configPending = m_reconfiguring = false;
-    m_peakInFlightBytes = 0;
-    m_openedMs = m_lastSentMs = m_lastHeardMs = nowMs();
-    m_transport->write(QByteArray(1, static_cast<char>(proto::kDelimiter))); // resynchronise
+    m_channel.open(m_transport.get());
+    m_handshake.begin(portName, displayName, nowMs());
     setState(LinkState::Connecting);
     if (!m_clock)
         m_serviceTimer.start();
@@ -103,9 +98,9 @@ void RobotLink::disconnectFrom()
 {
     if (!m_transport)
         return;
-    if (m_planActive)
-        sendCommand(proto::MsgType::Stop);
-    closeTransport(QStringLiteral("disconnected from %1").arg(m_info.displayName));
+    if (m_streamer.active())
+        m_channel.sendCommand(proto::MsgType::Stop);
+    closeTransport(QStringLiteral("disconnected from %1").arg(info().displayName));
 }
 
 void RobotLink::closeTransport(const QString &reason)
@@ -116,117 +111,85 @@ void RobotLink::closeTransport(const QString &reason)
     m_transport->close();
     // Deleted later: this may run inside the transport's own signal.
     m_transport.release()->deleteLater();
-    m_window.clear();
-    m_planActive = false;
+    m_channel.close();
+    m_streamer.abort();
     setState(LinkState::Disconnected);
     emit disconnected(reason);
 }
 
-void RobotLink::onBytes(const QByteArray &bytes)
+void RobotLink::setModel(const RobotModel &model)
 {
-    for (const char byte : bytes) {
-        if (!m_transport)
-            return; // a frame closed the link
-        switch (m_decoder.feed(static_cast<std::uint8_t>(byte))) {
-        case proto::FrameDecoder::Result::FrameReady: onFrame(m_decoder.frame()); break;
-        case proto::FrameDecoder::Result::Error: break; // counted by the decoder
-        case proto::FrameDecoder::Result::Pending: break;
-        }
+    if (const VoidResult accepted = m_handshake.acceptModel(model); !accepted) {
+        fail(LinkErrorKind::ConfigRejected, QString::fromStdString(accepted.error().message));
+        return;
     }
-    m_counters.rxCrcErrors = m_decoder.crcErrors();
-    m_counters.rxFramingErrors = m_decoder.framingErrors() + m_decoder.overlongErrors();
-    m_counters.rxMessageErrors = m_decoder.messageErrors();
-    if (m_transport)
-        pump();
+    reconfigureIfPending();
 }
 
-void RobotLink::onFrame(const proto::Frame &frame)
+void RobotLink::reconfigureIfPending()
 {
-    m_lastHeardMs = nowMs();
-    switch (static_cast<proto::MsgType>(frame.type)) {
-    case proto::MsgType::Hello: onHello(frame); break;
-    case proto::MsgType::ConfigAck: onConfigAck(frame); break;
-    case proto::MsgType::Ack:
-    case proto::MsgType::Nak: onReply(frame); break;
-    case proto::MsgType::Status: onStatus(frame); break;
-    default: ++m_counters.rxMessageErrors; break; // host-to-firmware types never come back
-    }
-}
-
-void RobotLink::onHello(const proto::Frame &frame)
-{
-    proto::Hello hello;
-    if (!hello.unpack(frame.body, frame.bodyLength))
+    if (!m_handshake.reconfigureDue() || m_state != LinkState::Ready)
         return;
-    std::vector<InFlightFrame> lost;
-    const auto request = m_window.answer(frame.seq, lost);
-    for (const InFlightFrame &f : lost)
-        onLost(f);
-    const bool answersRequest = request && request->type == proto::MsgType::HelloRequest;
-    if (m_helloSeen && answersRequest)
-        return;
-    if (m_helloSeen) {
-        // Unsolicited HELLO: the board restarted (watchdog, brown-out). Configure it again.
-        abortPlan();
-        fail(LinkErrorKind::FirmwareRestarted,
-             QStringLiteral("the firmware on %1 restarted; configuring it again").arg(m_info.displayName));
-    }
-    if (hello.protocolVersion != proto::kProtocolVersion || hello.jointCount != proto::kJointCount) {
-        fail(LinkErrorKind::VersionMismatch,
-             QStringLiteral("the firmware on %1 speaks protocol %2 for %3 joints; this spoonbot needs "
-                            "protocol %4 for %5 joints: flash the firmware of this release")
-                 .arg(m_info.displayName)
-                 .arg(hello.protocolVersion)
-                 .arg(hello.jointCount)
-                 .arg(proto::kProtocolVersion)
-                 .arg(proto::kJointCount));
-        closeTransport(QStringLiteral("protocol version mismatch"));
-        return;
-    }
-    m_helloSeen = true;
-    m_info.firmwareVersion = QStringLiteral("%1.%2.%3")
-                                 .arg(hello.firmwareMajor)
-                                 .arg(hello.firmwareMinor)
-                                 .arg(hello.firmwarePatch);
-    m_info.bufferSetpoints = hello.bufferSetpoints;
-    m_info.bufferBytes = hello.bufferBytes;
-    m_info.servoPeriodMs = hello.servoPeriodMs;
-    m_info.hostTimeoutMs = hello.hostTimeoutMs;
-    m_info.maxSetpointsPerFrame = hello.maxSetpointsPerFrame;
-    m_window.setWindowBytes(static_cast<std::uint16_t>(hello.bufferBytes));
-    m_window.setFreeSetpoints(0); // known from the first reply
     setState(LinkState::Connecting);
-    sendHandshake();
+    m_handshake.reconfigure();
 }
 
-void RobotLink::sendHandshake()
+VoidResult RobotLink::execute(const ExecutablePlan &plan)
 {
-    // A known state whatever the board was doing: hold, flush, IDLE; then the calibration.
-    m_configAckedMask = 0;
-    sendCommand(proto::MsgType::Stop);
-    sendCommand(proto::MsgType::Clear);
-    for (int j = 0; j < kJointCount; ++j)
-        sendConfig(j, 1);
+    const auto reject = [this](Error error) -> VoidResult {
+        fail(LinkErrorKind::PlanRejected, QString::fromStdString(error.message));
+        return error;
+    };
+    if (m_state != LinkState::Ready)
+        return reject(Error{ErrorCode::Infeasible,
+                            "the robot link is " + stateName(m_state).toStdString()
+                                + "; a plan needs it ready (connected, idle, no stop or fault latched)",
+                            -1});
+    MotionGate gate;
+    gate.periodS = info().servoPeriodMs / 1000.0;
+    gate.limits = model().limits;
+    if (m_telemetry.servosPowered)
+        gate.holdingDeg = m_telemetry.commandedDeg;
+    gate.startToleranceDeg = kStartToleranceDeg;
+    gate.maxSetpoints = kMaxPlanSetpoints;
+    const Result<std::vector<JointVector>> positions = passGate(plan, gate);
+    if (!positions)
+        return reject(positions.error());
+    m_streamer.begin(plan, *positions, m_telemetry.fwRxCrcErrors);
+    setState(LinkState::Starting);
+    pump();
+    return Done{};
 }
 
-void RobotLink::serviceConnecting(qint64 now)
+void RobotLink::pump()
 {
-    if (m_helloSeen)
+    m_streamer.pump(info().maxSetpointsPerFrame);
+}
+
+void RobotLink::stop()
+{
+    if (!m_transport)
         return;
-    const qint64 sinceOpenMs = now - m_openedMs;
-    if (sinceOpenMs >= kHelloTimeoutMs) {
-        fail(LinkErrorKind::NoFirmware,
-             QStringLiteral("no HELLO from %1 within %2 ms: is the spoonbot firmware flashed on it "
-                            "(115200 baud)?")
-                 .arg(m_info.displayName)
-                 .arg(kHelloTimeoutMs));
-        closeTransport(QStringLiteral("no firmware answered"));
-        return;
-    }
-    if (sinceOpenMs >= kFirstHelloRequestMs + m_helloRequests * kHelloRequestIntervalMs) {
-        ++m_helloRequests;
-        sendFrame(proto::MsgType::HelloRequest, nullptr, 0, InFlightFrame{});
-    }
+    m_streamer.abort();
+    m_channel.sendCommand(proto::MsgType::Stop); // never waits for credit
+}
+
+void RobotLink::pause()
+{
+    if (m_state == LinkState::Running)
+        m_channel.sendCommand(proto::MsgType::Pause);
+}
+
+void RobotLink::resume()
+{
+    if (m_state == LinkState::Paused)
+        m_channel.sendCommand(proto::MsgType::Resume);
+}
+
+void RobotLink::clearFault()
+{
+    if (m_state == LinkState::Stopped || m_state == LinkState::Faulted)
+        m_channel.sendCommand(proto::MsgType::Clear);
 }
 
 void RobotLink::service()
@@ -234,26 +197,25 @@ void RobotLink::service()
     if (!m_transport)
         return;
     const qint64 now = nowMs();
-    if (m_state == LinkState::Connecting)
-        serviceConnecting(now);
+    if (m_state == LinkState::Connecting && !m_handshake.waitForHello(now)) {
+        fail(LinkErrorKind::NoFirmware, m_handshake.message());
+        closeTransport(QStringLiteral("no firmware answered"));
+        return;
+    }
+    onLost(m_channel.expire());
     if (!m_transport)
         return;
-    for (const InFlightFrame &frame : m_window.expire(now, proto::kReplyTimeoutMs)) {
-        ++m_counters.replyTimeouts;
-        onLost(frame);
-    }
-    if (m_helloSeen && now - m_lastHeardMs >= kFirmwareSilenceMs) {
-        fail(LinkErrorKind::FirmwareSilent,
-             QStringLiteral("no frame from the firmware on %1 for %2 ms")
-                 .arg(m_info.displayName)
-                 .arg(now - m_lastHeardMs));
+    if (m_handshake.helloSeen() && now - m_channel.lastHeardMs() >= kFirmwareSilenceMs) {
+        fail(LinkErrorKind::FirmwareSilent, QStringLiteral("no frame from the firmware on %1 for %2 ms")
+                                                .arg(info().displayName)
+                                                .arg(now - m_channel.lastHeardMs()));
         closeTransport(QStringLiteral("the firmware stopped answering"));
         return;
     }
     reconfigureIfPending();
     pump();
-    if (m_transport && m_helloSeen && now - m_lastSentMs >= kHeartbeatIdleMs)
-        sendCommand(proto::MsgType::Heartbeat);
+    if (m_transport && m_handshake.helloSeen() && now - m_channel.lastSentMs() >= kHeartbeatIdleMs)
+        m_channel.sendCommand(proto::MsgType::Heartbeat);
 }
 
 } // namespace spoonbot::link

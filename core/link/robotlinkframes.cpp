@@ -1,155 +1,114 @@
-// RobotLink: sending frames, matching replies, handling lost frames and STATUS.
+// RobotLink: what each frame from the firmware means for the link — HELLO, CONFIG_ACK,
+// ACK/NAK of what was sent, lost replies and STATUS.
 
-#include "link/fixedpoint.h"
+#include "link/commandgoal.h"
 #include "link/linkconstants.h"
 #include "link/robotlink.h"
-#include "protocol/frameencoder.h"
+#include "link/statustelemetry.h"
 
 namespace spoonbot::link {
 
-namespace {
-
-//! The firmware state a command leads to; a NAK that finds the firmware there already
-//! (a resent command whose first reply was lost) is a success.
-std::optional<proto::State> goalOf(proto::MsgType type)
+void RobotLink::onFrame(const proto::Frame &frame)
 {
-    switch (type) {
-    case proto::MsgType::Start: return proto::State::Running;
-    case proto::MsgType::Pause: return proto::State::Paused;
-    case proto::MsgType::Resume: return proto::State::Running;
-    case proto::MsgType::Stop: return proto::State::Stopped;
-    case proto::MsgType::Clear: return proto::State::Idle;
-    default: return std::nullopt;
+    switch (static_cast<proto::MsgType>(frame.type)) {
+    case proto::MsgType::Hello: onHello(frame); break;
+    case proto::MsgType::ConfigAck: onConfigAck(frame); break;
+    case proto::MsgType::Ack:
+    case proto::MsgType::Nak: onReply(frame); break;
+    case proto::MsgType::Status: onStatus(frame); break;
+    default: m_channel.countUnexpected(); break; // host-to-firmware types never come back
     }
 }
 
-QString typeName(proto::MsgType type)
+void RobotLink::onHello(const proto::Frame &frame)
 {
-    switch (type) {
-    case proto::MsgType::Start: return QStringLiteral("START");
-    case proto::MsgType::Pause: return QStringLiteral("PAUSE");
-    case proto::MsgType::Resume: return QStringLiteral("RESUME");
-    case proto::MsgType::Stop: return QStringLiteral("STOP");
-    case proto::MsgType::Clear: return QStringLiteral("CLEAR");
-    case proto::MsgType::Config: return QStringLiteral("CONFIG");
-    case proto::MsgType::Setpoints: return QStringLiteral("SETPOINTS");
-    default: return QStringLiteral("frame 0x%1").arg(static_cast<int>(type), 2, 16, QLatin1Char('0'));
+    std::vector<InFlightFrame> lost;
+    const Handshake::Hello hello = m_handshake.onHello(frame, lost);
+    onLost(lost);
+    switch (hello) {
+    case Handshake::Hello::Ignored:
+        return;
+    case Handshake::Hello::Mismatch:
+        fail(LinkErrorKind::VersionMismatch, m_handshake.message());
+        closeTransport(QStringLiteral("protocol version mismatch"));
+        return;
+    case Handshake::Hello::Restarted:
+        // Unsolicited HELLO: the board restarted (watchdog, brown-out); the handshake
+        // configures it again.
+        m_streamer.abort();
+        fail(LinkErrorKind::FirmwareRestarted,
+             QStringLiteral("the firmware on %1 restarted; configuring it again").arg(info().displayName));
+        break;
+    case Handshake::Hello::Configuring:
+        break;
     }
+    setState(LinkState::Connecting);
 }
 
-} // namespace
-
-QByteArray RobotLink::encodeNextFrame(proto::MsgType type, const std::uint8_t *body, std::uint8_t length) const
+void RobotLink::onConfigAck(const proto::Frame &frame)
 {
-    std::uint8_t wire[proto::kMaxWireFrameBytes];
-    const std::uint16_t wireBytes = proto::encodeFrame(type, m_txSeq, body, length, wire, sizeof wire);
-    return QByteArray(reinterpret_cast<const char *>(wire), wireBytes);
-}
-
-std::uint16_t RobotLink::sendFrame(proto::MsgType type, const std::uint8_t *body, std::uint8_t length,
-                                   InFlightFrame record)
-{
-    return sendEncoded(type, encodeNextFrame(type, body, length), record);
-}
-
-std::uint16_t RobotLink::sendEncoded(proto::MsgType type, const QByteArray &wire, InFlightFrame record)
-{
-    const auto wireBytes = static_cast<std::uint16_t>(wire.size());
-    record.seq = m_txSeq++;
-    record.type = type;
-    record.wireBytes = wireBytes;
-    record.sentMs = m_lastSentMs = nowMs();
-    m_window.add(record);
-    m_peakInFlightBytes = std::max<int>(m_peakInFlightBytes, m_window.bytes());
-    m_transport->write(wire);
-    return wireBytes;
-}
-
-void RobotLink::sendCommand(proto::MsgType type, int attempt)
-{
-    if (!m_transport)
+    std::vector<InFlightFrame> lost;
+    const Handshake::ConfigAck ack = m_handshake.onConfigAck(frame, m_state == LinkState::Connecting, lost);
+    onLost(lost);
+    if (ack == Handshake::ConfigAck::Pending)
         return;
-    // Heartbeats matter only when nothing else is in flight; they never overrun the window.
-    if (type == proto::MsgType::Heartbeat && !m_window.fits(proto::maxWireBytes(0), 0))
-        return;
-    if (goalOf(type))
-        m_lastStateCommand = type;
-    InFlightFrame record;
-    record.attempt = attempt;
-    sendFrame(type, nullptr, 0, record);
+    setState(LinkState::Ready);
+    if (ack == Handshake::ConfigAck::Reconfigured)
+        emit reconfigured();
+    else
+        emit connected(info());
 }
 
 void RobotLink::onReply(const proto::Frame &frame)
 {
-    proto::State firmware = proto::State::Idle;
-    proto::Code error = proto::Code::Ok;
-    std::uint8_t free = 0;
-    std::uint16_t nextSeq = 0;
-    std::optional<InFlightFrame> answered;
     std::vector<InFlightFrame> lost;
-    if (frame.type == static_cast<std::uint8_t>(proto::MsgType::Ack)) {
-        proto::Ack ack;
-        if (!ack.unpack(frame.body, frame.bodyLength))
-            return;
-        firmware = ack.state;
-        free = ack.freeSetpoints;
-        nextSeq = ack.nextSeq;
-        answered = m_window.answer(frame.seq, lost);
-    } else {
-        proto::Nak nak;
-        if (!nak.unpack(frame.body, frame.bodyLength))
-            return;
-        ++m_counters.naks;
-        firmware = nak.state;
-        error = nak.error;
-        free = nak.freeSetpoints;
-        nextSeq = nak.nextSeq;
-        if (nak.rejectedType == 0) {
-            // A damaged frame is NAKed anonymously; replies come in order, so it is the
-            // oldest one in flight, and it is as good as lost.
-            if (const auto damaged = m_window.answerOldest())
-                lost.push_back(*damaged);
-        } else {
-            answered = m_window.answer(frame.seq, lost);
-        }
-    }
-    m_window.setFreeSetpoints(free);
-    for (const InFlightFrame &f : lost) {
-        ++m_counters.replyTimeouts;
-        onLost(f);
-    }
-    followFirmwareState(firmware, proto::Code::Ok);
-    if (answered)
-        onAnswered(*answered, firmware, error, nextSeq);
+    const std::optional<Reply> reply = m_channel.reply(frame, lost);
+    if (!reply)
+        return;
+    onLost(lost);
+    followFirmwareState(reply->firmware, proto::Code::Ok);
+    if (reply->answered)
+        onAnswered(*reply->answered, *reply);
 }
 
-void RobotLink::onAnswered(const InFlightFrame &frame, proto::State firmware, proto::Code error,
-                           std::uint16_t nextSeq)
+void RobotLink::onAnswered(const InFlightFrame &frame, const Reply &reply)
 {
     switch (frame.type) {
     case proto::MsgType::Setpoints:
-        onSetpointsReply(error, nextSeq);
+        if (!m_streamer.onReply(reply.error, reply.nextSeq)) {
+            m_channel.sendCommand(proto::MsgType::Stop);
+            fail(LinkErrorKind::CommandRejected,
+                 QStringLiteral("the firmware rejected setpoints (%1); the plan was stopped")
+                     .arg(QString::fromLatin1(proto::codeName(reply.error))));
+        }
         return;
     case proto::MsgType::Config:
-        if (error == proto::Code::Ok || !m_transport)
+        if (reply.error == proto::Code::Ok || !m_transport)
             return;
         fail(LinkErrorKind::ConfigRejected,
              QStringLiteral("the firmware on %1 rejected the configuration of joint %2: %3")
-                 .arg(m_info.displayName)
+                 .arg(info().displayName)
                  .arg(frame.joint + 1)
-                 .arg(QString::fromLatin1(proto::codeName(error))));
+                 .arg(QString::fromLatin1(proto::codeName(reply.error))));
         closeTransport(QStringLiteral("configuration rejected"));
         return;
     default:
         break;
     }
     const auto goal = goalOf(frame.type);
-    if (!goal || error == proto::Code::Ok || firmware == *goal)
+    if (!goal || reply.error == proto::Code::Ok || reply.firmware == *goal)
         return;
     if (frame.type == proto::MsgType::Start)
-        abortPlan();
-    fail(LinkErrorKind::CommandRejected, QStringLiteral("the firmware rejected %1: %2")
-                                             .arg(typeName(frame.type), QString::fromLatin1(proto::codeName(error))));
+        m_streamer.abort();
+    fail(LinkErrorKind::CommandRejected,
+         QStringLiteral("the firmware rejected %1: %2")
+             .arg(typeName(frame.type), QString::fromLatin1(proto::codeName(reply.error))));
+}
+
+void RobotLink::onLost(const std::vector<InFlightFrame> &frames)
+{
+    for (const InFlightFrame &frame : frames)
+        onLost(frame);
 }
 
 void RobotLink::onLost(const InFlightFrame &frame)
@@ -158,20 +117,14 @@ void RobotLink::onLost(const InFlightFrame &frame)
         return;
     switch (frame.type) {
     case proto::MsgType::Setpoints:
-        // Later batches in flight will be NAKed SEQ_GAP and rewind the stream themselves.
-        if (m_planActive && m_window.setpoints() == 0) {
-            m_counters.resentSetpoints += static_cast<int>(m_stream.sent() - m_stream.acknowledged());
-            m_stream.rewindTo(m_stream.seqOf(m_stream.acknowledged()));
-        }
+        m_streamer.onLost();
         return;
     case proto::MsgType::Config:
-        if (frame.attempt < kCommandAttempts && m_state == LinkState::Connecting) {
-            sendConfig(frame.joint, frame.attempt + 1);
+        if (m_handshake.resendConfig(frame, m_state == LinkState::Connecting))
             return;
-        }
         fail(LinkErrorKind::ConfigRejected,
              QStringLiteral("no reply from %1 to the configuration of joint %2 after %3 attempts")
-                 .arg(m_info.displayName)
+                 .arg(info().displayName)
                  .arg(frame.joint + 1)
                  .arg(frame.attempt));
         closeTransport(QStringLiteral("configuration not acknowledged"));
@@ -179,16 +132,16 @@ void RobotLink::onLost(const InFlightFrame &frame)
     default:
         break;
     }
-    if (!goalOf(frame.type) || frame.type != m_lastStateCommand
-        || (frame.type == proto::MsgType::Start && !m_planActive))
+    if (!goalOf(frame.type) || !m_channel.isNewestStateCommand(frame.type)
+        || (frame.type == proto::MsgType::Start && !m_streamer.active()))
         return;
     if (frame.attempt < kCommandAttempts) {
-        sendCommand(frame.type, frame.attempt + 1);
+        m_channel.sendCommand(frame.type, frame.attempt + 1);
         return;
     }
     fail(LinkErrorKind::CommandRejected,
          QStringLiteral("no reply from %1 to %2 after %3 attempts")
-             .arg(m_info.displayName, typeName(frame.type))
+             .arg(info().displayName, typeName(frame.type))
              .arg(frame.attempt));
 }
 
@@ -197,35 +150,26 @@ void RobotLink::onStatus(const proto::Frame &frame)
     proto::Status status;
     if (!status.unpack(frame.body, frame.bodyLength))
         return;
-    Telemetry &t = m_telemetry;
-    t.firmwareState = status.state;
-    t.fault = status.fault;
-    t.configured = status.flags & proto::kFlagConfigured;
-    t.imuOk = status.flags & proto::kFlagImuOk;
-    t.starved = status.flags & proto::kFlagStarved;
-    t.servosPowered = status.flags & proto::kFlagServosPowered;
-    t.stopLatched = status.flags & proto::kFlagStopLatched;
-    for (int j = 0; j < kJointCount; ++j)
-        t.commandedDeg[j] = fromCdeg(status.commandedCdeg[j]);
-    t.bufferFill = status.bufferFill;
-    t.freeSetpoints = status.freeSetpoints;
-    t.lastApplied = status.lastApplied;
-    for (std::size_t i = 0; i < 3; ++i)
-        t.accelMg[i] = status.accelMg[i];
-    t.underruns = status.underruns;
-    t.clamped = status.clamped;
-    t.rateLimited = status.rateLimited;
-    t.fwRxCrcErrors = status.rxCrcErrors;
-    t.fwRxFramingErrors = status.rxFramingErrors;
-    t.fwRxOverlong = status.rxOverlong;
-    t.fwRxMessageErrors = status.rxMessageErrors;
-    t.fwTxDropped = status.txDropped;
-    t.uptimeMs = status.uptimeMs;
-    m_window.setFreeSetpoints(status.freeSetpoints);
+    applyStatus(status, m_telemetry);
+    m_channel.window().setFreeSetpoints(status.freeSetpoints);
     followFirmwareState(status.state, status.fault);
-    trackStatus(status);
-    t.host = m_counters;
-    emit telemetry(t);
+    if (const auto played = m_streamer.track(status, info().servoPeriodMs / 1000.0)) {
+        emit progress(played->tS, m_streamer.plan().durationS, QString::fromStdString(played->phase));
+        if (played->last)
+            finishPlan();
+    }
+    m_telemetry.host = m_channel.counters();
+    emit telemetry(m_telemetry);
+}
+
+void RobotLink::finishPlan()
+{
+    const PlanSummary summary = m_streamer.finish(m_telemetry.fwRxCrcErrors);
+    // The end of a plan starves the firmware on purpose; park it in IDLE, holding the pose.
+    m_channel.sendCommand(proto::MsgType::Pause);
+    m_channel.sendCommand(proto::MsgType::Clear);
+    setState(LinkState::Ready);
+    emit finished(summary);
 }
 
 void RobotLink::followFirmwareState(proto::State firmware, proto::Code fault)
@@ -235,18 +179,18 @@ void RobotLink::followFirmwareState(proto::State firmware, proto::Code fault)
     switch (firmware) {
     case proto::State::Stopped:
         if (m_state != LinkState::Stopped) {
-            abortPlan();
+            m_streamer.abort();
             setState(LinkState::Stopped);
             emit stopped();
         }
         break;
     case proto::State::Fault:
         if (m_state != LinkState::Faulted) {
-            abortPlan();
+            m_streamer.abort();
             setState(LinkState::Faulted);
             fail(LinkErrorKind::FirmwareFault,
                  QStringLiteral("the firmware on %1 latched a fault%2; clear it to go on")
-                     .arg(m_info.displayName,
+                     .arg(info().displayName,
                           fault == proto::Code::Ok ? QString()
                                                    : QStringLiteral(" (%1)").arg(QString::fromLatin1(proto::codeName(fault)))));
         }
@@ -256,7 +200,7 @@ void RobotLink::followFirmwareState(proto::State firmware, proto::Code fault)
             setState(LinkState::Ready);
         break;
     case proto::State::Running:
-        if (m_state == LinkState::Starting && m_startSent) {
+        if (m_state == LinkState::Starting && m_streamer.startSent()) {
             setState(LinkState::Running);
             emit started();
         } else if (m_state == LinkState::Paused) {

@@ -1,5 +1,6 @@
 spoonbot_add_qtest(NAME tst_robotlink SOURCES tst_robotlink.cpp simbench.h LIBS spoonbot_sim)
 spoonbot_add_qtest(NAME tst_motiongate SOURCES tst_motiongate.cpp LIBS spoonbot_link)
+spoonbot_add_qtest(NAME tst_framechannel SOURCES tst_framechannel.cpp LIBS spoonbot_link)
 spoonbot_add_qtest(NAME tst_planvalidation SOURCES tst_planvalidation.cpp LIBS spoonbot_link)
 spoonbot_add_qtest(NAME tst_linkfaults SOURCES tst_linkfaults.cpp faultytransport.cpp faultytransport.h simbench.h
                    LIBS spoonbot_sim)
