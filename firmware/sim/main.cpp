@@ -2,14 +2,25 @@
 // time, bridges UART0 to a pty and reports servo pulses and UART traffic (eventlog.h).
 //
 //   spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]
+//                [--robot FILE] [--imu present|absent|nak|sda-low] [--imu-seed N]
 //
 // PTY_LINK is a symlink created to the pty, so several harnesses can run side by side.
+// An MPU6050 sits on the TWI bus (mpu6050.h), moved by the emulated arm (spoonmotion.h)
+// of the robot file given (default: the paper's arm).
 // Runs until SIGTERM/SIGINT or until the firmware crashes.
 
+#include "configsniffer.h"
 #include "eventlog.h"
+#include "mpu6050.h"
 #include "ptybridge.h"
 #include "pwmrecorder.h"
+#include "spoonmotion.h"
+#include "twibus.h"
 #include "wallclockpacer.h"
+
+#include "robot/robotconfig.h"
+
+#include <QString>
 
 #include <avr_extint.h>
 #include <sim_avr.h>
@@ -41,7 +52,21 @@ struct Options
     std::string ptyLink;
     std::string pwmCsv;
     double speed = 1.0; //!< emulated seconds per wall second
+    std::string robotPath; //!< empty: the default arm
+    sim::Mpu6050::Mode imu = sim::Mpu6050::Mode::Present;
+    std::uint32_t imuSeed = 1;
 };
+
+bool parseImuMode(const std::string &text, sim::Mpu6050::Mode &mode)
+{
+    using Mode = sim::Mpu6050::Mode;
+    if (text == "present") mode = Mode::Present;
+    else if (text == "absent") mode = Mode::Absent;
+    else if (text == "nak") mode = Mode::Nak;
+    else if (text == "sda-low") mode = Mode::HoldSdaLow;
+    else return false;
+    return true;
+}
 
 bool parse(int argc, char **argv, Options &options)
 {
@@ -56,6 +81,15 @@ bool parse(int argc, char **argv, Options &options)
                 std::fprintf(stderr, "spoonbot-sim: --speed is %s; must be > 0\n", argv[i]);
                 return false;
             }
+        } else if (arg == "--robot" && i + 1 < argc) {
+            options.robotPath = argv[++i];
+        } else if (arg == "--imu" && i + 1 < argc) {
+            if (!parseImuMode(argv[++i], options.imu)) {
+                std::fprintf(stderr, "spoonbot-sim: --imu is %s; must be present, absent, nak or sda-low\n", argv[i]);
+                return false;
+            }
+        } else if (arg == "--imu-seed" && i + 1 < argc) {
+            options.imuSeed = static_cast<std::uint32_t>(std::strtoul(argv[++i], nullptr, 10));
         } else if (positional == 0) {
             options.elfPath = arg;
             ++positional;
@@ -76,7 +110,8 @@ int main(int argc, char **argv)
     Options options;
     if (!parse(argc, argv, options)) {
         std::fprintf(stderr,
-                     "usage: spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]\n");
+                     "usage: spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]\n"
+                     "       [--robot FILE] [--imu present|absent|nak|sda-low] [--imu-seed N]\n");
         return 2;
     }
 
@@ -105,10 +140,22 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "spoonbot-sim: cannot write %s\n", options.pwmCsv.c_str());
         return 1;
     }
+    const auto model = options.robotPath.empty()
+        ? spoonbot::Result<spoonbot::RobotModel>(spoonbot::defaultRobotModel())
+        : spoonbot::loadRobotModel(QString::fromStdString(options.robotPath));
+    if (!model) {
+        std::fprintf(stderr, "spoonbot-sim: %s\n", model.error().message.c_str());
+        return 1;
+    }
     sim::PwmRecorder pwm(avr, log);
     sim::PtyBridge bridge(avr, log);
-    if (!pwm.attach() || !bridge.open(options.ptyLink, '0'))
+    sim::ConfigSniffer configs(avr);
+    sim::Mpu6050 imu(options.imu, options.imuSeed);
+    sim::TwiBus twi(avr, imu);
+    sim::SpoonMotion arm(avr, *model, pwm, configs, imu);
+    if (!pwm.attach() || !bridge.open(options.ptyLink, '0') || !configs.attach('0'))
         return 1;
+    twi.attach();
     log.pty(bridge.slavePath());
 
     std::signal(SIGTERM, onSignal);
@@ -128,6 +175,7 @@ int main(int argc, char **argv)
                 log.reset(nowUs());
         }
         pwm.checkSilence();
+        arm.advance();
         if (bridge.service(pacer.aheadMs(avr->cycle))) {
             avr_reset(avr);
             log.connect(nowUs());

@@ -73,6 +73,11 @@ void PwmRecorder::checkSilence()
     }
 }
 
+double PwmRecorder::pulseUs(int joint) const
+{
+    return m_pins[static_cast<std::size_t>(joint)].widthTicks * 1e6 / kTicksPerSecond;
+}
+
 uint32_t PwmRecorder::cyclesPerTick() const
 {
     return m_avr->frequency / kTicksPerSecond;

@@ -25,6 +25,9 @@ public:
     //! Reports "no pulse" for pins silent for longer than one frame; call often.
     void checkSilence();
 
+    //! The width `joint` pulses now, as last reported [us]; 0 while it does not pulse.
+    double pulseUs(int joint) const;
+
 private:
     struct Pin
     {
