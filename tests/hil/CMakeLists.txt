@@ -19,10 +19,14 @@ foreach(suite tst_hillink tst_hilmotion tst_hilsafety)
                        LIBS spoonbot_hilsession spoonbot_firmware_logic LABELS hil)
 endforeach()
 
+# The MPU6050 on the emulated TWI bus, against the default arm's kinematics.
+spoonbot_add_qtest(NAME tst_hilimu SOURCES tst_hilimu.cpp
+                   LIBS spoonbot_hilsession spoonbot_sim spoonbot_robot LABELS hil)
+
 # The robot link (core/link) end to end over the emulator's pty.
 spoonbot_add_qtest(NAME tst_link_hil
                    SOURCES tst_link_hil.cpp ${PROJECT_SOURCE_DIR}/tests/core/link/faultytransport.cpp
-                   LIBS spoonbot_link LABELS hil)
+                   LIBS spoonbot_link spoonbot_session spoonbot_kinematics LABELS hil)
 target_compile_definitions(tst_link_hil PRIVATE
     SPOONBOT_SIM_PATH="$<TARGET_FILE:spoonbot-sim>"
     SPOONBOT_FIRMWARE_ELF="${firmware_elf}")

@@ -42,7 +42,7 @@ bool HilSession::start(QString *why)
     connect(&m_harness, &QProcess::readyReadStandardOutput, this, &HilSession::readHarness);
     m_harness.setProcessChannelMode(QProcess::ForwardedErrorChannel);
     m_harness.start(QStringLiteral(SPOONBOT_SIM_PATH),
-                    {QStringLiteral(SPOONBOT_FIRMWARE_ELF), link});
+                    QStringList{QStringLiteral(SPOONBOT_FIRMWARE_ELF), link} + m_harnessArguments);
     if (!QTest::qWaitFor([this] { return !m_ptyPath.isEmpty(); }, kHarnessStartMs)) {
         *why = QStringLiteral("spoonbot-sim printed no pty within %1 ms").arg(kHarnessStartMs);
         return false;

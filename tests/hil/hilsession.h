@@ -61,6 +61,9 @@ public:
 
     ~HilSession() override;
 
+    //! Extra arguments for spoonbot-sim (e.g. "--imu", "absent"); before start().
+    void setHarnessArguments(const QStringList &arguments) { m_harnessArguments = arguments; }
+
     //! Starts the harness, opens the port and does the HELLO handshake; on failure
     //! returns false with the reason in `why`.
     bool start(QString *why);
@@ -104,6 +107,8 @@ public:
     void setHeartbeat(bool on);
 
     int frameCount() const { return static_cast<int>(m_frames.size()); }
+    //! Every frame the firmware sent since start(), in order.
+    const QList<RxFrame> &frames() const { return m_frames; }
     const QList<PwmEvent> &pwm() const { return m_pwm; }
     //! Emulated time at which the last host byte entered the UART [us], -1 if none.
     double lastRxUs() const { return m_rx.isEmpty() ? -1.0 : m_rx.last().tUs; }
@@ -125,6 +130,7 @@ private:
     void readHarness();
     void readPort();
 
+    QStringList m_harnessArguments;
     QTemporaryDir m_dir;
     QProcess m_harness;
     QSerialPort m_port;

@@ -7,9 +7,11 @@
 #include "common/testmain.h"
 #include "core/link/faultytransport.h"
 
+#include "kinematics/fksolverdh.h"
 #include "link/robotlink.h"
 #include "link/serialtransport.h"
 #include "robot/robotconfig.h"
+#include "session/telemetryrecorder.h"
 
 #include <QElapsedTimer>
 #include <QProcess>
@@ -103,10 +105,16 @@ private slots:
         const RobotModel model = defaultRobotModel();
         RobotLink link([](const QString &name) { return std::make_unique<SerialTransport>(name); });
         QSignalSpy finished(&link, &RobotLink::finished);
+        session::TelemetryRecorder recorder(link); // what Engineering's measured-vs-planned shows
+        QVector<MeasuredSample> measured;
+        connect(&recorder, &session::TelemetryRecorder::recorded, this,
+                [&](const QVector<MeasuredSample> &samples) { measured = samples; });
         link.connectTo(emulator.path(), model);
         QVERIFY(QTest::qWaitFor([&] { return link.state() == LinkState::Ready; }, kWaitMs));
         QVERIFY(link.execute(plannedMove(model, model.homeDeg, target(), 2.0)).ok());
-        QVERIFY(QTest::qWaitFor([&] { return finished.count() == 1; }, kWaitMs));
+        recorder.recordNextPlan();
+        QVERIFY(QTest::qWaitFor([&] { return finished.count() == 1 && !measured.isEmpty(); }, kWaitMs));
+        checkImuAgainstThePose(model, measured);
         const auto summary = finished.first().first().value<PlanSummary>();
         qInfo("emulator: %d setpoints, underruns %d, crc errors %d, naks %d, timeouts %d, max tracking %.3f deg",
               summary.setpoints, summary.planUnderruns, summary.crcErrors, summary.naks, summary.replyTimeouts,
@@ -173,6 +181,27 @@ private slots:
 
 private:
     static void hilWait(int ms) { QTest::qWait(ms); }
+
+    //! The emulated MPU6050's specific force against gravity in the spoon frame of the
+    //! commanded pose: within 2 m/s^2 while moving (the move's own acceleration and the
+    //! servo lag), within five sigma of the sensor's noise plus 0.1 m/s^2 at rest at the end.
+    static void checkImuAgainstThePose(const RobotModel &model, const QVector<MeasuredSample> &samples)
+    {
+        const FkSolverDh fk(model);
+        QVERIFY2(samples.size() >= 15, qPrintable(QString::number(samples.size())));
+        double worstMoving = 0.0, atEnd = 0.0;
+        for (const MeasuredSample &s : samples) {
+            const Eigen::Vector3d gravity =
+                fk.jntToCart(s.setpointDeg).rotation().transpose() * Eigen::Vector3d(0.0, 0.0, kGravityMS2);
+            const double error = (Eigen::Vector3d(s.accelMS2[0], s.accelMS2[1], s.accelMS2[2]) - gravity).norm();
+            worstMoving = std::max(worstMoving, error);
+            atEnd = error;
+        }
+        qInfo("emulator IMU: %lld samples, largest |measured - gravity at the pose| %.3f m/s^2, at the end %.3f m/s^2",
+              static_cast<long long>(samples.size()), worstMoving, atEnd);
+        QVERIFY(worstMoving <= 2.0);
+        QVERIFY(atEnd <= 5.0 * 0.0063 * kGravityMS2 * std::sqrt(3.0) + 0.1);
+    }
 };
 
 SPOONBOT_TEST_MAIN_CORE(TestLinkHil)
