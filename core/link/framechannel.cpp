@@ -16,8 +16,12 @@ void FrameChannel::open(Transport *transport)
     m_counters = LinkCounters{};
     m_peakInFlightBytes = m_unexpectedFrames = 0;
     m_lastSentMs = m_lastHeardMs = nowMs();
-    // A lone delimiter ends whatever partial frame the board was receiving.
-    m_transport->write(QByteArray(1, static_cast<char>(proto::kDelimiter)));
+}
+
+void FrameChannel::resynchronise()
+{
+    if (m_transport)
+        m_transport->write(QByteArray(1, static_cast<char>(proto::kDelimiter)));
 }
 
 void FrameChannel::close()

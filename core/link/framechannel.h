@@ -35,7 +35,11 @@ public:
     explicit FrameChannel(Clock nowMs) : m_nowMs(std::move(nowMs)) {}
 
     //! A new connection over `transport` (not owned): fresh decoder, window and counters.
+    //! Sends nothing: a byte while the Mega's bootloader waits after the open's reset
+    //! keeps it waiting for a programmer instead of starting the firmware.
     void open(Transport *transport);
+    //! A lone delimiter: ends whatever partial frame the board was receiving.
+    void resynchronise();
     //! Forgets the transport and everything in flight.
     void close();
     bool isOpen() const { return m_transport != nullptr; }

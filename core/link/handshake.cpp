@@ -93,6 +93,7 @@ bool Handshake::waitForHello(qint64 nowMs)
     }
     if (sinceOpenMs >= kFirstHelloRequestMs + m_helloRequests * kHelloRequestIntervalMs) {
         ++m_helloRequests;
+        m_channel.resynchronise();
         m_channel.send(proto::MsgType::HelloRequest, nullptr, 0, InFlightFrame{});
     }
     return true;

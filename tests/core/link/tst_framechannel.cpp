@@ -81,9 +81,11 @@ class TestFrameChannel : public QObject
     Q_OBJECT
 
 private slots:
-    void opensWithALoneDelimiterAndNumbersFramesInOrder()
+    void opensSilentlyAndNumbersFramesInOrder()
     {
         Bench b;
+        QCOMPARE(b.transport.written, QByteArray()); // a byte would hold the bootloader
+        b.channel.resynchronise();
         QCOMPARE(b.transport.written, QByteArray(1, '\0'));
         b.channel.sendCommand(proto::MsgType::Stop);
         b.channel.sendCommand(proto::MsgType::Clear);
