@@ -1,6 +1,7 @@
 # spoonbot-sim: the simavr harness that runs the real firmware for the emulator tests.
 # Around the MCU: the arm the servo pulses move and the MPU6050 on its spoon, on TWI.
 add_executable(spoonbot-sim
+    bootloader.cpp bootloader.h
     configsniffer.cpp configsniffer.h
     eventlog.cpp eventlog.h
     main.cpp

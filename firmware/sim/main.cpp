@@ -3,12 +3,18 @@
 //
 //   spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]
 //                [--robot FILE] [--imu present|absent|nak|sda-low] [--imu-seed N]
+//                [--bootloader HEX]
+//
+// FIRMWARE.elf "-" leaves the application flash erased (a board with only a bootloader).
+// With --bootloader, reset starts the bootloader (BOOTRST), which starts the application
+// after its wait for a programmer; avrdude can flash through the pty as through a Mega.
 //
 // PTY_LINK is a symlink created to the pty, so several harnesses can run side by side.
 // An MPU6050 sits on the TWI bus (mpu6050.h), moved by the emulated arm (spoonmotion.h)
 // of the robot file given (default: the paper's arm).
 // Runs until SIGTERM/SIGINT or until the firmware crashes.
 
+#include "bootloader.h"
 #include "configsniffer.h"
 #include "eventlog.h"
 #include "mpu6050.h"
@@ -55,6 +61,7 @@ struct Options
     std::string robotPath; //!< empty: the default arm
     sim::Mpu6050::Mode imu = sim::Mpu6050::Mode::Present;
     std::uint32_t imuSeed = 1;
+    std::string bootloaderPath; //!< empty: reset starts the application
 };
 
 bool parseImuMode(const std::string &text, sim::Mpu6050::Mode &mode)
@@ -88,6 +95,8 @@ bool parse(int argc, char **argv, Options &options)
                 std::fprintf(stderr, "spoonbot-sim: --imu is %s; must be present, absent, nak or sda-low\n", argv[i]);
                 return false;
             }
+        } else if (arg == "--bootloader" && i + 1 < argc) {
+            options.bootloaderPath = argv[++i];
         } else if (arg == "--imu-seed" && i + 1 < argc) {
             options.imuSeed = static_cast<std::uint32_t>(std::strtoul(argv[++i], nullptr, 10));
         } else if (positional == 0) {
@@ -111,12 +120,14 @@ int main(int argc, char **argv)
     if (!parse(argc, argv, options)) {
         std::fprintf(stderr,
                      "usage: spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]\n"
-                     "       [--robot FILE] [--imu present|absent|nak|sda-low] [--imu-seed N]\n");
+                     "       [--robot FILE] [--imu present|absent|nak|sda-low] [--imu-seed N]\n"
+                     "       [--bootloader HEX]\n");
         return 2;
     }
 
     elf_firmware_t firmware{};
-    if (elf_read_firmware(options.elfPath.c_str(), &firmware) != 0) {
+    const bool erased = options.elfPath == "-";
+    if (!erased && elf_read_firmware(options.elfPath.c_str(), &firmware) != 0) {
         std::fprintf(stderr, "spoonbot-sim: cannot read %s\n", options.elfPath.c_str());
         return 1;
     }
@@ -127,8 +138,11 @@ int main(int argc, char **argv)
     }
     avr_init(avr);
     avr->frequency = kCpuHz;
-    avr_load_firmware(avr, &firmware);
+    if (!erased)
+        avr_load_firmware(avr, &firmware);
     avr->frequency = kCpuHz; // the .elf carries no .mmcu section to set it
+    if (!options.bootloaderPath.empty() && !sim::loadBootloader(avr, options.bootloaderPath))
+        return 1;
     // INT4/INT5 share pins 2/3 with servo outputs; simavr re-polls a low pin every few
     // cycles for the (unused, disabled) level-triggered interrupts, which slows the
     // emulation below real time. The firmware never enables external interrupts.

@@ -23,11 +23,33 @@ endforeach()
 spoonbot_add_qtest(NAME tst_hilimu SOURCES tst_hilimu.cpp
                    LIBS spoonbot_hilsession spoonbot_sim spoonbot_robot LABELS hil)
 
+# spoonbot-sim as a process, for tests that bring their own serial code.
+add_library(spoonbot_hilemulator STATIC emulatorprocess.cpp emulatorprocess.h pulsechanges.h)
+target_link_libraries(spoonbot_hilemulator PUBLIC Qt6::Test Qt6::Core)
+target_compile_definitions(spoonbot_hilemulator PUBLIC
+    SPOONBOT_SIM_PATH="$<TARGET_FILE:spoonbot-sim>"
+    SPOONBOT_FIRMWARE_ELF="${firmware_elf}")
+add_dependencies(spoonbot_hilemulator firmware spoonbot-sim)
+spoonbot_set_warnings(spoonbot_hilemulator)
+
 # The robot link (core/link) end to end over the emulator's pty.
 spoonbot_add_qtest(NAME tst_link_hil
                    SOURCES tst_link_hil.cpp ${PROJECT_SOURCE_DIR}/tests/core/link/faultytransport.cpp
-                   LIBS spoonbot_link spoonbot_session spoonbot_kinematics LABELS hil)
-target_compile_definitions(tst_link_hil PRIVATE
-    SPOONBOT_SIM_PATH="$<TARGET_FILE:spoonbot-sim>"
-    SPOONBOT_FIRMWARE_ELF="${firmware_elf}")
-add_dependencies(tst_link_hil firmware spoonbot-sim)
+                   LIBS spoonbot_link spoonbot_session spoonbot_kinematics spoonbot_hilemulator LABELS hil)
+
+# Flashing with Debian's avrdude through Debian's Mega bootloader, then feeding.
+find_program(SPOONBOT_AVRDUDE avrdude)
+find_file(SPOONBOT_BOOTLOADER_HEX stk500boot_v2_mega2560.hex
+          PATHS /usr/share/arduino/hardware/arduino/avr/bootloaders/stk500v2 NO_DEFAULT_PATH)
+if(SPOONBOT_AVRDUDE AND SPOONBOT_BOOTLOADER_HEX)
+    spoonbot_add_qtest(NAME tst_hilflash SOURCES tst_hilflash.cpp LIBS spoonbot_hilemulator LABELS hil)
+    get_filename_component(firmware_dir "${firmware_elf}" DIRECTORY)
+    target_compile_definitions(tst_hilflash PRIVATE
+        SPOONBOT_CLI_PATH="$<TARGET_FILE:spoonbot-cli>"
+        SPOONBOT_FIRMWARE_HEX="${firmware_dir}/spoonbot-firmware.hex"
+        SPOONBOT_BOOTLOADER_HEX="${SPOONBOT_BOOTLOADER_HEX}"
+        SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    add_dependencies(tst_hilflash spoonbot-cli)
+else()
+    message(STATUS "avrdude or the Mega bootloader (arduino-core-avr) missing: tst_hilflash is skipped")
+endif()

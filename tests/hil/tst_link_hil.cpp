@@ -1,8 +1,9 @@
 // The robot link end to end through QSerialPort against the real firmware on the emulated
-// Mega (spoonbot-sim): a plan executed, a cut cable held by the firmware within its host
-// timeout (from the harness's pulse log), and the emulator vanishing → one disconnect.
+// Mega (spoonbot-sim, emulatorprocess.h): a plan executed, a cut cable held by the firmware
+// within its host timeout (from the harness's pulse log), and the emulator vanishing → one
+// disconnect.
 
-#include "pulsechanges.h"
+#include "emulatorprocess.h"
 #include "common/plannedmove.h"
 #include "common/testmain.h"
 #include "core/link/faultytransport.h"
@@ -14,75 +15,18 @@
 #include "session/telemetryrecorder.h"
 
 #include <QElapsedTimer>
-#include <QProcess>
 #include <QSignalSpy>
-#include <QTemporaryDir>
 
 #include <cmath>
 
 using namespace spoonbot;
 using namespace spoonbot::link;
 using spoonbot::test::plannedMove;
-using spoonbot::test::PulseChanges;
+using Emulator = spoonbot::test::EmulatorProcess;
 
 namespace {
 
 constexpr int kWaitMs = 60000; //!< [ms] wall; the emulator may run slower than real time
-
-//! spoonbot-sim on the firmware .elf, with its report parsed: pty, host bytes, pulses.
-class Emulator
-{
-public:
-    Emulator()
-    {
-        QObject::connect(&m_process, &QProcess::readyReadStandardOutput, [this] { read(); });
-        m_process.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        m_process.start(QStringLiteral(SPOONBOT_SIM_PATH), {QStringLiteral(SPOONBOT_FIRMWARE_ELF), path()});
-    }
-    ~Emulator() { kill(); }
-
-    QString path() const { return m_dir.filePath(QStringLiteral("uart0")); }
-    bool ready() { return QTest::qWaitFor([this] { return m_pty; }, 20000); }
-    void kill()
-    {
-        if (m_process.state() != QProcess::NotRunning) {
-            m_process.kill();
-            m_process.waitForFinished(3000);
-        }
-    }
-    //! [us] emulated: the earliest the last host byte can have reached the MCU. The harness
-    //! logs when a burst enters the UART's input queue, which delivers it at the baud rate
-    //! (117647 baud with U2X: 85.0 us a byte), so the last byte of an n-byte burst arrives
-    //! at least n bytes' time later.
-    double lastRxUs() const { return m_lastRxUs; }
-    double lastPwmChangeUs() const { return m_pulses.lastUs(); } //!< [us] emulated, pulsechanges.h
-    double pulseUs(int joint) const { return m_pulses.pulseUs(joint); }
-
-private:
-    static constexpr double kUartByteUs = 10.0 / 117647.0 * 1e6; //!< [us] one 8N1 byte
-    void read()
-    {
-        m_line += m_process.readAllStandardOutput();
-        int end;
-        while ((end = m_line.indexOf('\n')) >= 0) {
-            const QList<QByteArray> f = m_line.left(end).split(' ');
-            m_line.remove(0, end + 1);
-            if (f.value(0) == "pty")
-                m_pty = true;
-            else if (f.value(0) == "rx" && f.size() >= 2)
-                m_lastRxUs = f[1].toDouble() + f.value(2).toDouble() * kUartByteUs;
-            else if (f.value(0) == "pwm" && f.size() >= 4)
-                m_pulses.add(f[1].toDouble(), f[2].toInt(), f[3].toDouble());
-        }
-    }
-
-    QTemporaryDir m_dir;
-    QProcess m_process;
-    QByteArray m_line;
-    bool m_pty = false;
-    double m_lastRxUs = -1.0;
-    PulseChanges m_pulses;
-};
 
 JointVector target()
 {
