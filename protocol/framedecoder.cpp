@@ -59,6 +59,7 @@ FrameDecoder::Result FrameDecoder::fail(Code code)
 
 FrameDecoder::Result FrameDecoder::finishFrame()
 {
+    m_intact = false;
     if (m_overlong)
         return fail(Code::FrameOverlong);
     if (m_broken || m_escapePending)
@@ -75,6 +76,7 @@ FrameDecoder::Result FrameDecoder::finishFrame()
         m_buffer[payload] | (static_cast<uint16_t>(m_buffer[payload + 1]) << 8));
     if (crc16(m_buffer, payload) != received)
         return fail(Code::FrameCrc);
+    m_intact = true;
     m_frame.type = m_buffer[0];
     m_frame.seq = m_buffer[1];
     m_frame.body = m_buffer + kHeaderBytes;

@@ -28,6 +28,10 @@ public:
 
     const Frame &frame() const { return m_frame; }
     Code error() const { return m_error; }
+    //! The last frame's CRC held, so frame().type and frame().seq are what the sender sent:
+    //! true for FrameReady and for the errors found after the CRC (UNKNOWN_TYPE,
+    //! BAD_LENGTH, BAD_COUNT; frame().body is then not to be unpacked).
+    bool intact() const { return m_intact; }
 
     //! Error counters since construction [frames].
     uint16_t crcErrors() const { return m_crcErrors; }
@@ -46,6 +50,7 @@ private:
     bool m_overlong = false;
     Frame m_frame;
     Code m_error = Code::Ok;
+    bool m_intact = false;
     uint16_t m_crcErrors = 0;
     uint16_t m_framingErrors = 0;
     uint16_t m_overlongErrors = 0;

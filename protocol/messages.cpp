@@ -4,6 +4,12 @@
 
 namespace proto {
 
+bool isHostType(uint8_t type)
+{
+    return type >= static_cast<uint8_t>(MsgType::HelloRequest)
+           && type <= static_cast<uint8_t>(MsgType::Heartbeat);
+}
+
 bool isEmptyCommand(MsgType type)
 {
     switch (type) {

@@ -9,6 +9,9 @@
 
 namespace proto {
 
+//! Host-to-firmware types (0x10 HELLO_REQUEST .. 0x18 HEARTBEAT).
+bool isHostType(uint8_t type);
+
 //! Body-less host commands: HELLO_REQUEST, START, PAUSE, RESUME, STOP, CLEAR, HEARTBEAT.
 bool isEmptyCommand(MsgType type);
 

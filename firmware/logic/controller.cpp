@@ -24,19 +24,23 @@ void Controller::begin()
 
 void Controller::receive(uint8_t byte)
 {
-    switch (m_decoder.feed(byte)) {
-    case proto::FrameDecoder::Result::FrameReady:
+    const proto::FrameDecoder::Result result = m_decoder.feed(byte);
+    if (result == proto::FrameDecoder::Result::Pending)
+        return;
+    // A damaged frame's type and seq cannot be trusted: NAK it anonymously.
+    if (!m_decoder.intact())
+        return sendNak(0, 0, m_decoder.error());
+    const proto::Frame &frame = m_decoder.frame();
+    // Any intact host frame proves the host alive, even one NAKed; an echo of our own
+    // frames (a looped-back line) must not.
+    if (proto::isHostType(frame.type)) {
         m_heardHost = true;
         m_lastFrameMs = m_platform.lastByteMillis();
-        handleFrame(m_decoder.frame());
-        break;
-    case proto::FrameDecoder::Result::Error:
-        // A damaged frame's type and seq cannot be trusted: NAK it anonymously.
-        sendNak(0, 0, m_decoder.error());
-        break;
-    case proto::FrameDecoder::Result::Pending:
-        break;
     }
+    // STOP is never refused: an intact one stops whatever its body (counted, not NAKed).
+    if (result == proto::FrameDecoder::Result::Error && frame.type != static_cast<uint8_t>(proto::MsgType::Stop))
+        return sendNak(frame.type, frame.seq, m_decoder.error());
+    handleFrame(frame);
 }
 
 void Controller::servoTick()

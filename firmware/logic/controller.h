@@ -86,8 +86,8 @@ private:
     int16_t m_commandedCdeg[proto::kJointCount] = {}; //!< [0.01 deg]
     bool m_powered = false;           //!< pulses on (after the first played setpoint)
     bool m_starved = false;           //!< RUNNING with an empty buffer: holding
-    bool m_heardHost = false;         //!< a valid frame arrived since begin()
-    uint32_t m_lastFrameMs = 0;       //!< [ms] arrival of the last valid host frame
+    bool m_heardHost = false;         //!< an intact host frame arrived since begin()
+    uint32_t m_lastFrameMs = 0;       //!< [ms] arrival of the last intact host frame
     uint8_t m_ticksToStatus = proto::kStatusIntervalTicks;
     bool m_statusDue = false;
     uint8_t m_txSeq = 0;              //!< counter of unsolicited frames

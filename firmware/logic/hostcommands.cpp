@@ -2,6 +2,7 @@
 // frame against the state first, then acts, and sends exactly one reply.
 
 #include "logic/controller.h"
+#include "logic/servo.h"
 
 namespace fw {
 
@@ -49,6 +50,14 @@ void Controller::handleConfig(const proto::Frame &frame)
     const Code check = proto::checkJointConfig(message.config);
     if (check != Code::Ok)
         return sendNak(frame.type, frame.seq, check, message.joint);
+    // A held servo must not jump, nor be left outside its limits: a new calibration may not
+    // change its pulse or exclude its angle.
+    const int16_t heldCdeg = m_commandedCdeg[message.joint];
+    if (m_powered
+        && (servo_pulseHalfUs(message.config, heldCdeg)
+                != servo_pulseHalfUs(m_settings.joints[message.joint], heldCdeg)
+            || heldCdeg < message.config.minAngleCdeg || heldCdeg > message.config.maxAngleCdeg))
+        return sendNak(frame.type, frame.seq, Code::Busy, message.joint);
 
     const bool changed = !(m_settings.joints[message.joint] == message.config);
     m_settings.joints[message.joint] = message.config;

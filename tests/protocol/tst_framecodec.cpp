@@ -220,6 +220,11 @@ private slots:
         QCOMPARE(int(results.size()), 1);
         QVERIFY(!results[0].ok);
         QCOMPARE(results[0].error, error);
+        // Found after the CRC held, the header is the sender's: a NAK can echo it.
+        const bool afterCrc = error == Code::UnknownType || error == Code::BadLength || error == Code::BadCount;
+        QCOMPARE(decoder.intact(), afterCrc);
+        if (afterCrc)
+            QCOMPARE(decoder.frame().seq, uint8_t(1));
         // The decoder recovers: the next valid frame decodes.
         const auto after = decodeAll(decoder, encode(MsgType::Heartbeat, 9, {}));
         QCOMPARE(int(after.size()), 1);

@@ -36,6 +36,9 @@ public:
         return feed(wire);
     }
 
+    //! Seq of the last frame send() encoded.
+    uint8_t lastSeq() const { return m_seq; }
+
     template <typename Message>
     std::vector<Reply> sendMessage(const Message &message)
     {

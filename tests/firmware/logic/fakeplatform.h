@@ -25,11 +25,13 @@ public:
     FakePlatform() { m_storage.fill(0xFF); }
 
     uint32_t millisNow() override { return nowMs; }
-    uint32_t lastByteMillis() override { return nowMs; } // bytes are fed as they arrive
+    uint32_t lastByteMillis() override { return nowMs - byteAgeMs; }
     bool send(const uint8_t *data, uint16_t length) override
     {
-        if (length > sendSpace())
+        if (length > sendSpace()) {
+            ++refusedSends;
             return false;
+        }
         for (uint16_t i = 0; i < length; ++i) {
             wire.push_back(data[i]);
             if (m_decoder.feed(data[i]) == proto::FrameDecoder::Result::FrameReady) {
@@ -60,6 +62,7 @@ public:
     uint8_t *storage() { return m_storage.data(); }
 
     uint32_t nowMs = 0;                 //!< [ms]
+    uint32_t byteAgeMs = 0;             //!< [ms] how long ago the newest byte arrived
     uint16_t txSpace = 1024;            //!< [bytes]
     std::vector<uint8_t> wire;          //!< every byte sent
     std::vector<Reply> replies;         //!< every valid frame sent
@@ -67,6 +70,7 @@ public:
     std::array<int16_t, 3> accel{{12, -34, 1000}}; //!< [mg]
     bool imuOk = true;
     int settingsWrites = 0;
+    int refusedSends = 0;               //!< send() calls that did not fit
 
 private:
     std::array<uint8_t, 4096> m_storage{};
