@@ -4,6 +4,7 @@ add_executable(spoonbot-sim
     main.cpp
     ptybridge.cpp ptybridge.h
     pwmrecorder.cpp pwmrecorder.h
+    twimonitor.cpp twimonitor.h
     wallclockpacer.cpp wallclockpacer.h)
 target_include_directories(spoonbot-sim PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(spoonbot-sim PRIVATE PkgConfig::SIMAVR util)

@@ -13,10 +13,23 @@ bool EventLog::open(const std::string &csvPath)
     return true;
 }
 
+bool EventLog::openPulses(const std::string &csvPath)
+{
+    if (csvPath.empty())
+        return true;
+    m_pulseCsv = std::fopen(csvPath.c_str(), "w");
+    if (!m_pulseCsv)
+        return false;
+    std::fprintf(m_pulseCsv, "rise_cycle,joint,width_cycles\n");
+    return true;
+}
+
 EventLog::~EventLog()
 {
     if (m_csv)
         std::fclose(m_csv);
+    if (m_pulseCsv)
+        std::fclose(m_pulseCsv);
 }
 
 void EventLog::pty(const std::string &path)
@@ -55,6 +68,20 @@ void EventLog::reset(double tUs)
 {
     std::printf("reset %.1f\n", tUs);
     std::fflush(stdout);
+}
+
+void EventLog::twiStart(double tUs)
+{
+    std::printf("twi %.1f\n", tUs);
+    std::fflush(stdout);
+}
+
+void EventLog::pulse(uint64_t riseCycle, int joint, uint64_t widthCycles)
+{
+    // Flushed by the line, so a test can read the file while the harness runs.
+    if (m_pulseCsv && std::fprintf(m_pulseCsv, "%llu,%d,%llu\n", static_cast<unsigned long long>(riseCycle),
+                                   joint, static_cast<unsigned long long>(widthCycles)) > 0)
+        std::fflush(m_pulseCsv);
 }
 
 } // namespace sim

@@ -8,7 +8,10 @@
 //   pwm <t_us> <joint> <pulse_us>  from the frame starting at t the pulse is pulse_us
 //                                  (0 = no pulse); printed only when it changes
 //   reset <t_us>                   the firmware reset itself (watchdog)
-// t_us is emulated time since power-up [us].
+//   twi <t_us>                     the firmware began a TWI (I2C) transfer: a START
+// t_us is emulated time since power-up [us]. Every single pulse, for timing measurements,
+// goes to a second CSV "rise_cycle,joint,width_cycles" when a path is given (CPU cycles
+// since power-up, 16 per us).
 
 #include <cstdint>
 #include <cstdio>
@@ -21,6 +24,8 @@ class EventLog
 public:
     //! Opens the CSV file unless `csvPath` is empty; false if it cannot be written.
     bool open(const std::string &csvPath);
+    //! Opens the every-pulse CSV unless `csvPath` is empty; false if it cannot be written.
+    bool openPulses(const std::string &csvPath);
     ~EventLog();
 
     void pty(const std::string &path);
@@ -29,9 +34,13 @@ public:
     void tx(double tUs, std::size_t bytes);
     void pwm(double tUs, int joint, double pulseUs);
     void reset(double tUs);
+    void twiStart(double tUs);
+    //! One complete pulse of `joint`: high from riseCycle for widthCycles [CPU cycles].
+    void pulse(uint64_t riseCycle, int joint, uint64_t widthCycles);
 
 private:
     std::FILE *m_csv = nullptr;
+    std::FILE *m_pulseCsv = nullptr;
 };
 
 } // namespace sim

@@ -1,7 +1,7 @@
 // spoonbot-sim: runs the real firmware .elf on an emulated ATmega2560 at 16 MHz real
 // time, bridges UART0 to a pty and reports servo pulses and UART traffic (eventlog.h).
 //
-//   spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]
+//   spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--pulse-csv FILE] [--speed FACTOR]
 //
 // PTY_LINK is a symlink created to the pty, so several harnesses can run side by side.
 // Runs until SIGTERM/SIGINT or until the firmware crashes.
@@ -9,6 +9,7 @@
 #include "eventlog.h"
 #include "ptybridge.h"
 #include "pwmrecorder.h"
+#include "twimonitor.h"
 #include "wallclockpacer.h"
 
 #include <avr_extint.h>
@@ -20,6 +21,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -40,6 +42,7 @@ struct Options
     std::string elfPath;
     std::string ptyLink;
     std::string pwmCsv;
+    std::string pulseCsv;
     double speed = 1.0; //!< emulated seconds per wall second
 };
 
@@ -50,6 +53,8 @@ bool parse(int argc, char **argv, Options &options)
         const std::string arg = argv[i];
         if (arg == "--pwm-csv" && i + 1 < argc) {
             options.pwmCsv = argv[++i];
+        } else if (arg == "--pulse-csv" && i + 1 < argc) {
+            options.pulseCsv = argv[++i];
         } else if (arg == "--speed" && i + 1 < argc) {
             options.speed = std::atof(argv[++i]);
             if (!(options.speed > 0.0)) {
@@ -76,7 +81,8 @@ int main(int argc, char **argv)
     Options options;
     if (!parse(argc, argv, options)) {
         std::fprintf(stderr,
-                     "usage: spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]\n");
+                     "usage: spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--pulse-csv FILE]"
+                     " [--speed FACTOR]\n");
         return 2;
     }
 
@@ -101,13 +107,17 @@ int main(int argc, char **argv)
         avr_extint_set_strict_lvl_trig(avr, extint, 0);
 
     sim::EventLog log;
-    if (!log.open(options.pwmCsv)) {
-        std::fprintf(stderr, "spoonbot-sim: cannot write %s\n", options.pwmCsv.c_str());
-        return 1;
+    for (const auto &[path, opened] : {std::make_pair(options.pwmCsv, log.open(options.pwmCsv)),
+                                       std::make_pair(options.pulseCsv, log.openPulses(options.pulseCsv))}) {
+        if (!opened) {
+            std::fprintf(stderr, "spoonbot-sim: cannot write %s\n", path.c_str());
+            return 1;
+        }
     }
     sim::PwmRecorder pwm(avr, log);
+    sim::TwiMonitor twi(avr, log);
     sim::PtyBridge bridge(avr, log);
-    if (!pwm.attach() || !bridge.open(options.ptyLink, '0'))
+    if (!pwm.attach() || !twi.attach() || !bridge.open(options.ptyLink, '0'))
         return 1;
     log.pty(bridge.slavePath());
 

@@ -55,6 +55,7 @@ void PwmRecorder::onEdge(avr_irq_t *, uint32_t value, void *param)
         return;
     }
     pin.lastRiseCycle = pin.riseCycle;
+    pin.owner->m_log.pulse(pin.riseCycle, pin.joint, now - pin.riseCycle);
     // simavr runs timer events at instruction boundaries, so each edge may come up to 5
     // cycles late: widths within that of the reported one are the same firmware output.
     const auto width = static_cast<uint32_t>(now - pin.riseCycle);

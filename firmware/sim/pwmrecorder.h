@@ -1,6 +1,7 @@
 #pragma once
 // Measures the pulse each servo pin really produces, from the pin's edges as simavr's
-// timer compare outputs drive them, and reports every change of width to the EventLog.
+// timer compare outputs drive them, and reports every change of width (and every single
+// pulse, for the every-pulse CSV) to the EventLog.
 
 #include <array>
 #include <cstdint>

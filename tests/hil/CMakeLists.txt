@@ -6,7 +6,7 @@ if(NOT TARGET firmware OR NOT TARGET spoonbot-sim)
 endif()
 get_property(firmware_elf GLOBAL PROPERTY SPOONBOT_FIRMWARE_ELF)
 
-add_library(spoonbot_hilsession STATIC hilsession.cpp hilsession.h hiltestsupport.h)
+add_library(spoonbot_hilsession STATIC hilsession.cpp hilsession.h hiltestsupport.h pulselog.cpp pulselog.h)
 target_link_libraries(spoonbot_hilsession PUBLIC Qt6::Test Qt6::SerialPort spoonbot_protocol)
 target_compile_definitions(spoonbot_hilsession PRIVATE
     SPOONBOT_SIM_PATH="$<TARGET_FILE:spoonbot-sim>"
@@ -14,7 +14,7 @@ target_compile_definitions(spoonbot_hilsession PRIVATE
 add_dependencies(spoonbot_hilsession firmware spoonbot-sim)
 spoonbot_set_warnings(spoonbot_hilsession)
 
-foreach(suite tst_hillink tst_hilmotion tst_hilsafety)
+foreach(suite tst_hillink tst_hilmotion tst_hilsafety tst_hilpulsetiming)
     spoonbot_add_qtest(NAME ${suite} SOURCES ${suite}.cpp
                        LIBS spoonbot_hilsession spoonbot_firmware_logic LABELS hil)
 endforeach()

@@ -13,6 +13,7 @@ constexpr int kHarnessStartMs = 20000; //!< [ms] wall time for the pty to appear
 constexpr int kHelloAttempts = 5;
 constexpr int kHelloWaitMs = 5000; //!< [ms] wall time per HELLO_REQUEST
 constexpr int kHeartbeatMs = 25; //!< [ms] well inside the 100 ms interval, even when busy
+constexpr int kHeartbeatPatience = 8; //!< [heartbeat intervals] before a reply counts lost
 
 bool isReply(uint8_t type)
 {
@@ -41,8 +42,10 @@ bool HilSession::start(QString *why)
     const QString link = m_dir.filePath(QStringLiteral("uart0"));
     connect(&m_harness, &QProcess::readyReadStandardOutput, this, &HilSession::readHarness);
     m_harness.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-    m_harness.start(QStringLiteral(SPOONBOT_SIM_PATH),
-                    {QStringLiteral(SPOONBOT_FIRMWARE_ELF), link});
+    QStringList arguments{QStringLiteral(SPOONBOT_FIRMWARE_ELF), link};
+    if (m_logPulses)
+        arguments << QStringLiteral("--pulse-csv") << pulseLogPath();
+    m_harness.start(QStringLiteral(SPOONBOT_SIM_PATH), arguments);
     if (!QTest::qWaitFor([this] { return !m_ptyPath.isEmpty(); }, kHarnessStartMs)) {
         *why = QStringLiteral("spoonbot-sim printed no pty within %1 ms").arg(kHarnessStartMs);
         return false;
@@ -54,8 +57,17 @@ bool HilSession::start(QString *why)
         return false;
     }
     connect(&m_port, &QSerialPort::readyRead, this, &HilSession::readPort);
-    connect(&m_heartbeat, &QTimer::timeout, this,
-            [this] { m_lastHeartbeatSeq = sendCommand(proto::MsgType::Heartbeat); });
+    // One heartbeat in flight at most, as the protocol's flow control asks: on a loaded
+    // machine the timer outruns the emulation, and a burst of heartbeats would make the
+    // firmware drop replies and STATUS (each ACK is twice a HEARTBEAT's size). One
+    // unanswered for kHeartbeatPatience intervals counts lost.
+    connect(&m_heartbeat, &QTimer::timeout, this, [this] {
+        if (!m_heartbeatAnswered && ++m_heartbeatWaits < kHeartbeatPatience)
+            return;
+        m_heartbeatAnswered = false;
+        m_heartbeatWaits = 0;
+        m_lastHeartbeatSeq = sendCommand(proto::MsgType::Heartbeat);
+    });
     m_heartbeat.setInterval(kHeartbeatMs);
     if (!QTest::qWaitFor([this] { return m_connected; }, kHarnessStartMs)) {
         *why = QStringLiteral("the harness did not see the port open");
@@ -215,6 +227,7 @@ void HilSession::setHeartbeat(bool on)
     if (m_lastHeartbeatSeq)
         waitReply(*m_lastHeartbeatSeq);
     m_lastHeartbeatSeq.reset();
+    m_heartbeatAnswered = true;
     QTest::qWait(50); // and the harness's report of its bytes has been read
 }
 
@@ -226,6 +239,12 @@ bool HilSession::waitUntilUs(double tUs)
 void HilSession::wait(int wallMs)
 {
     QTest::qWait(wallMs);
+}
+
+double HilSession::lastByteUs() const
+{
+    constexpr double kUartByteUs = 10.0 / 117647.0 * 1e6; // 8N1 at the firmware's 117647 baud
+    return m_rx.isEmpty() ? -1.0 : m_rx.last().tUs + double(m_rx.last().bytes) * kUartByteUs;
 }
 
 double HilSession::rxTimeUs(qint64 index)
@@ -259,6 +278,16 @@ double HilSession::pulseAt(int joint, double tUs) const
     return pulse;
 }
 
+QList<proto::Status> HilSession::statusesSince(int from) const
+{
+    QList<proto::Status> statuses;
+    for (int i = from; i < frameCount(); ++i) {
+        if (const auto status = unpackFrame<proto::Status>(m_frames[i]))
+            statuses.append(*status);
+    }
+    return statuses;
+}
+
 void HilSession::readHarness()
 {
     m_harnessLine += m_harness.readAllStandardOutput();
@@ -271,7 +300,7 @@ void HilSession::readHarness()
             m_ptyPath = QString::fromUtf8(fields[1]);
             continue;
         }
-        if (fields.size() < 2 || !(kind == "pwm" || kind == "rx" || kind == "tx"
+        if (fields.size() < 2 || !(kind == "pwm" || kind == "rx" || kind == "tx" || kind == "twi"
                                    || kind == "connect" || kind == "reset"))
             continue; // simavr's own chatter ("Loaded ... .text")
         const double tUs = fields[1].toDouble();
@@ -280,6 +309,8 @@ void HilSession::readHarness()
             m_pwm.append({tUs, fields[2].toInt(), fields[3].toDouble()});
         else if (kind == "rx" && fields.size() == 3)
             m_rx.append({tUs, fields[2].toLongLong()});
+        else if (kind == "twi")
+            m_twiStartsUs.append(tUs);
         else if (kind == "connect")
             m_connected = true;
         else if (kind == "reset")
@@ -294,6 +325,8 @@ void HilSession::readPort()
         if (m_decoder.feed(static_cast<uint8_t>(c)) != proto::FrameDecoder::Result::FrameReady)
             continue;
         const proto::Frame &frame = m_decoder.frame();
+        if (isReply(frame.type) && m_lastHeartbeatSeq && frame.seq == *m_lastHeartbeatSeq)
+            m_heartbeatAnswered = true;
         m_frames.append({frame.type, frame.seq,
                          QByteArray(reinterpret_cast<const char *>(frame.body), frame.bodyLength)});
     }

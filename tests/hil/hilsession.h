@@ -4,6 +4,8 @@
 // codec, and collects the harness's report (servo pulses and host bytes, in emulated
 // time). Each session has its own pty symlink, so suites may run side by side.
 
+#include "pulselog.h"
+
 #include "protocol/framedecoder.h"
 #include "protocol/frameencoder.h"
 #include "protocol/messages.h"
@@ -61,6 +63,9 @@ public:
 
     ~HilSession() override;
 
+    //! Before start(): has the harness log every single pulse (pulses()).
+    void logEveryPulse() { m_logPulses = true; }
+
     //! Starts the harness, opens the port and does the HELLO handshake; on failure
     //! returns false with the reason in `why`.
     bool start(QString *why);
@@ -105,8 +110,9 @@ public:
 
     int frameCount() const { return static_cast<int>(m_frames.size()); }
     const QList<PwmEvent> &pwm() const { return m_pwm; }
-    //! Emulated time at which the last host byte entered the UART [us], -1 if none.
-    double lastRxUs() const { return m_rx.isEmpty() ? -1.0 : m_rx.last().tUs; }
+    //! Emulated time at which the last host byte reached the MCU [us], -1 if none: the
+    //! harness reports when a burst enters the UART, which delivers it at the baud rate.
+    double lastByteUs() const;
     //! Bytes written to the port so far; the next frame's bytes start at this index.
     qint64 bytesSent() const { return m_bytesSent; }
     //! Emulated time at which host byte `index` (0-based) entered the UART [us]; waits
@@ -118,6 +124,12 @@ public:
     static void wait(int wallMs);
     //! Pulse of `joint` at emulated time tUs according to the pwm events [us].
     double pulseAt(int joint, double tUs) const;
+    //! Every pulse logged so far, in order (logEveryPulse(), pulselog.h); empty if none.
+    QList<Pulse> pulses() const { return readPulseLog(pulseLogPath()); }
+    //! When the firmware began TWI transfers (IMU reads), emulated [us].
+    const QList<double> &twiStartsUs() const { return m_twiStartsUs; }
+    //! STATUS frames received from frame index `from` on, in order.
+    QList<proto::Status> statusesSince(int from) const;
 
 private:
     uint8_t nextSeq() { return m_seq++; }
@@ -134,6 +146,10 @@ private:
     QByteArray m_harnessLine;
     QList<RxFrame> m_frames;
     QList<PwmEvent> m_pwm;
+    QString pulseLogPath() const { return m_dir.filePath(QStringLiteral("pulses.csv")); }
+
+    QList<double> m_twiStartsUs; //!< [us]
+    bool m_logPulses = false;
     struct RxChunk
     {
         double tUs = 0.0; //!< [us]
@@ -146,6 +162,8 @@ private:
     double m_nowUs = 0.0;     //!< [us]
     uint8_t m_seq = 1;
     std::optional<uint8_t> m_lastHeartbeatSeq;
+    bool m_heartbeatAnswered = true; //!< the last HEARTBEAT got its reply
+    int m_heartbeatWaits = 0;        //!< timer ticks skipped waiting for that reply
 };
 
 //! Test-side oracle of the servo mapping (PROTOCOL.md): zeroPulse + direction · usPerDeg

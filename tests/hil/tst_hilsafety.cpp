@@ -13,6 +13,8 @@ constexpr double kFrameUs = 20000.0;      //!< [us] servo period
 constexpr double kHostTimeoutUs = 300000; //!< [us] PROTOCOL.md host-silence timeout
 //! The firmware's 1 ms clock and the frame's last bytes arriving after its first [us].
 constexpr double kClockSlackUs = 2000;
+//! PROTOCOL.md's bound on the hold after host silence: 300 ms + one frame + 1 ms [us].
+constexpr double kSilenceBoundUs = kHostTimeoutUs + kFrameUs + 1000;
 
 //! Start of the last frame with a new pulse width on any joint [us] (pulsechanges.h).
 double lastChangeUs(const QList<PwmEvent> &pwm)
@@ -110,17 +112,19 @@ void TestHilSafety::hostSilenceHoldsAndFaults()
     QCOMPARE(faulted->fault, proto::Code::HostSilent);
     QCOMPARE(faulted->bufferFill, uint8_t{0});
 
-    const double lastHostUs = m_session->lastRxUs();
+    const double lastHostUs = m_session->lastByteUs();
     QVERIFY(m_session->waitUntilUs(lastHostUs + 800000.0));
-    // The controller holds from the first tick at or after 300 ms of silence (1 ms
-    // clock); the width of the tick before it is emitted one frame later. Measured
-    // spread over 80 runs: 300.5-320.1 ms.
+    // The controller holds from the first check at or after 300 ms of silence (1 ms
+    // clock), counted from the last byte's receive interrupt; the width of the tick before
+    // it is emitted one frame later (PROTOCOL.md).
     const double lastNewUs = lastChangeUs(m_session->pwm()) - lastHostUs;
     qInfo("host silent -> last new pulse frame starts %.1f ms, first held frame %.1f ms after",
           lastNewUs / 1000.0, (lastNewUs + kFrameUs) / 1000.0);
-    QVERIFY2(lastNewUs > kHostTimeoutUs - 2 * kFrameUs,
+    // No earlier than 299 ms (the 1 ms clock), less 0.5 ms for the estimate of when the
+    // UART delivered the last byte.
+    QVERIFY2(lastNewUs > kHostTimeoutUs - 1500,
              "the arm must keep moving until the timeout (setpoints were buffered)");
-    QVERIFY2(lastNewUs <= kHostTimeoutUs + kFrameUs + kClockSlackUs,
+    QVERIFY2(lastNewUs <= kSilenceBoundUs,
              qPrintable(QStringLiteral("still moving %1 ms after the host fell silent")
                             .arg(lastNewUs / 1000.0)));
     for (int j = 0; j < proto::kJointCount; ++j)
