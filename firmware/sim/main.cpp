@@ -1,7 +1,7 @@
 // spoonbot-sim: runs the real firmware .elf on an emulated ATmega2560 at 16 MHz real
 // time, bridges UART0 to a pty and reports servo pulses and UART traffic (eventlog.h).
 //
-//   spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]
+//   spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--pulse-csv FILE] [--speed FACTOR]
 //                [--robot FILE] [--imu present|absent|nak|sda-low] [--imu-seed N]
 //                [--bootloader HEX]
 //
@@ -37,6 +37,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -57,6 +58,7 @@ struct Options
     std::string elfPath;
     std::string ptyLink;
     std::string pwmCsv;
+    std::string pulseCsv;
     double speed = 1.0; //!< emulated seconds per wall second
     std::string robotPath; //!< empty: the default arm
     sim::Mpu6050::Mode imu = sim::Mpu6050::Mode::Present;
@@ -82,6 +84,8 @@ bool parse(int argc, char **argv, Options &options)
         const std::string arg = argv[i];
         if (arg == "--pwm-csv" && i + 1 < argc) {
             options.pwmCsv = argv[++i];
+        } else if (arg == "--pulse-csv" && i + 1 < argc) {
+            options.pulseCsv = argv[++i];
         } else if (arg == "--speed" && i + 1 < argc) {
             options.speed = std::atof(argv[++i]);
             if (!(options.speed > 0.0)) {
@@ -119,7 +123,8 @@ int main(int argc, char **argv)
     Options options;
     if (!parse(argc, argv, options)) {
         std::fprintf(stderr,
-                     "usage: spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]\n"
+                     "usage: spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--pulse-csv FILE]"
+                     " [--speed FACTOR]\n"
                      "       [--robot FILE] [--imu present|absent|nak|sda-low] [--imu-seed N]\n"
                      "       [--bootloader HEX]\n");
         return 2;
@@ -150,9 +155,12 @@ int main(int argc, char **argv)
         avr_extint_set_strict_lvl_trig(avr, extint, 0);
 
     sim::EventLog log;
-    if (!log.open(options.pwmCsv)) {
-        std::fprintf(stderr, "spoonbot-sim: cannot write %s\n", options.pwmCsv.c_str());
-        return 1;
+    for (const auto &[path, opened] : {std::make_pair(options.pwmCsv, log.open(options.pwmCsv)),
+                                       std::make_pair(options.pulseCsv, log.openPulses(options.pulseCsv))}) {
+        if (!opened) {
+            std::fprintf(stderr, "spoonbot-sim: cannot write %s\n", path.c_str());
+            return 1;
+        }
     }
     const auto model = options.robotPath.empty()
         ? spoonbot::Result<spoonbot::RobotModel>(spoonbot::defaultRobotModel())
@@ -165,7 +173,7 @@ int main(int argc, char **argv)
     sim::PtyBridge bridge(avr, log);
     sim::ConfigSniffer configs(avr);
     sim::Mpu6050 imu(options.imu, options.imuSeed);
-    sim::TwiBus twi(avr, imu);
+    sim::TwiBus twi(avr, imu, log);
     sim::SpoonMotion arm(avr, *model, pwm, configs, imu);
     if (!pwm.attach() || !bridge.open(options.ptyLink, '0') || !configs.attach('0'))
         return 1;

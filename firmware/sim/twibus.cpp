@@ -76,6 +76,7 @@ void TwiBus::control(std::uint8_t value)
         return;
     }
     if (value & kTwsta) {
+        m_log.twiStart(static_cast<double>(m_avr->cycle) * 1e6 / m_avr->frequency);
         if (m_device.holdsSda())
             return; // the bus never becomes free: the START waits for ever
         begin(m_phase == Phase::Idle ? kStart : kRepeatedStart, 1, Phase::Started);

@@ -6,6 +6,7 @@
 // bus time (SCL = F_CPU / (16 + 2·TWBR·4^TWPS); 9 SCL periods a byte, 1 a START), then
 // TWSR holds its status code and TWINT is set. Polled use only: no TWI interrupt.
 
+#include "eventlog.h"
 #include "twidevice.h"
 
 #include <sim_avr.h>
@@ -17,7 +18,8 @@ namespace sim {
 class TwiBus
 {
 public:
-    TwiBus(avr_t *avr, TwiDevice &device) : m_avr(avr), m_device(device) {}
+    //! Reports every START the firmware asks for to `log` ("twi"), answered or not.
+    TwiBus(avr_t *avr, TwiDevice &device, EventLog &log) : m_avr(avr), m_device(device), m_log(log) {}
 
     //! Takes the TWI registers over from simavr's model.
     void attach();
@@ -37,6 +39,7 @@ private:
 
     avr_t *m_avr = nullptr;
     TwiDevice &m_device;
+    EventLog &m_log;
     Phase m_phase = Phase::Idle;
     Phase m_nextPhase = Phase::Idle;
     std::uint8_t m_nextStatus = 0;
