@@ -11,6 +11,7 @@ add_library(spoonbot_protocol STATIC
     frameencoder.h frameencoder.cpp
     framedecoder.h framedecoder.cpp
     sequence.h sequence.cpp
+    stopdetector.h stopdetector.cpp
 )
 target_include_directories(spoonbot_protocol PUBLIC ${PROJECT_SOURCE_DIR})
 set_target_properties(spoonbot_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON AUTOMOC OFF)
