@@ -28,6 +28,7 @@ const char *codeName(Code code)
     case Code::ConfigDirection: return "config_direction";
     case Code::ConfigAngle: return "config_angle";
     case Code::ConfigVelocity: return "config_velocity";
+    case Code::StopButton: return "stop_button";
     case Code::HostSilent: return "host_silent";
     }
     return "unknown";

@@ -6,7 +6,7 @@
 
 namespace proto {
 
-const uint8_t kProtocolVersion = 1;
+const uint8_t kProtocolVersion = 2; //!< 2: STOP held in the receive interrupt, STOP button
 const uint8_t kJointCount = 5;
 
 const uint8_t kServoPeriodMs = 20;         //!< [ms] one setpoint per period
@@ -82,6 +82,7 @@ enum class Code : uint8_t {
     ConfigDirection = 20,
     ConfigAngle = 21,
     ConfigVelocity = 22,
+    StopButton = 23,
     HostSilent = 32,
 };
 
@@ -102,6 +103,7 @@ const uint8_t kFlagImuOk = 0x02;
 const uint8_t kFlagStarved = 0x04;
 const uint8_t kFlagServosPowered = 0x08;
 const uint8_t kFlagStopLatched = 0x10;
+const uint8_t kFlagStopButton = 0x20; //!< the wired STOP button is pressed (or its wire cut)
 
 const uint8_t kNoJoint = 0xFF;
 

@@ -19,8 +19,39 @@ std::uint16_t SimPlatform::sendSpace()
 
 void SimPlatform::setServoPulse(std::uint8_t joint, std::uint16_t halfMicros)
 {
-    if (joint < m_pulseHalfUs.size())
+    if (joint >= m_pulseHalfUs.size())
+        return;
+    if (m_held)
+        m_dropped = m_dropped || m_pulseHalfUs[joint] != halfMicros;
+    else
         m_pulseHalfUs[joint] = halfMicros;
+}
+
+void SimPlatform::reset()
+{
+    m_pulseHalfUs.fill(0);
+    m_held = m_buttonDown;
+    m_dropped = false;
+}
+
+void SimPlatform::releasePulses()
+{
+    m_held = false;
+    m_dropped = false;
+}
+
+bool SimPlatform::stopButtonPressed()
+{
+    return m_buttonDown || (m_buttonUpMs != 0 && m_nowMs - m_buttonUpMs < kStopButtonReleaseMs);
+}
+
+void SimPlatform::setStopButton(bool pressed)
+{
+    if (pressed)
+        m_held = true;
+    else if (m_buttonDown)
+        m_buttonUpMs = m_nowMs;
+    m_buttonDown = pressed;
 }
 
 bool SimPlatform::imuAccel(std::int16_t accelMg[3])

@@ -35,6 +35,7 @@ void SimulatedRobot::powerOn()
 {
     m_wire.clear();
     m_platform.clearTx();
+    m_platform.reset();
     m_controller = std::make_unique<fw::Controller>(m_platform);
     m_controller->begin();
 }

@@ -47,6 +47,9 @@ public:
     //! Bytes from the host onto the virtual wire (at 115200 baud into the controller).
     void receiveFromHost(const QByteArray &bytes);
 
+    //! Presses (true) or releases the wired STOP button on the robot.
+    void setStopButtonPressed(bool pressed) { m_platform.setStopButton(pressed); }
+
     //! Runs the board for `ms` emulated milliseconds.
     void advanceMs(int ms);
     void startRealTime();

@@ -21,6 +21,7 @@ add_executable(spoonbot-firmware
     serial.cpp serial.h
     servo.cpp servo.h servopins.h
     settings.cpp settings.h
+    stopbutton.cpp stopbutton.h
     twi.cpp twi.h
     watchdog.cpp watchdog.h
     ${portable_sources})

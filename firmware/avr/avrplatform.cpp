@@ -5,6 +5,7 @@
 #include "serial.h"
 #include "servo.h"
 #include "settings.h"
+#include "stopbutton.h"
 
 namespace board {
 
@@ -36,6 +37,31 @@ uint16_t AvrPlatform::receiveCapacity()
 void AvrPlatform::setServoPulse(uint8_t joint, uint16_t halfMicros)
 {
     servoSetPulse(joint, halfMicros);
+}
+
+void AvrPlatform::holdPulses()
+{
+    servoHold();
+}
+
+void AvrPlatform::releasePulses()
+{
+    servoRelease();
+}
+
+bool AvrPlatform::pulsesHeld()
+{
+    return servoHeld();
+}
+
+bool AvrPlatform::lastPulsesEmitted()
+{
+    return servoLastApplied();
+}
+
+bool AvrPlatform::stopButtonPressed()
+{
+    return board::stopButtonPressed();
 }
 
 bool AvrPlatform::imuAccel(int16_t accelMg[3])

@@ -14,6 +14,11 @@ public:
     uint16_t sendSpace() override;
     uint16_t receiveCapacity() override;
     void setServoPulse(uint8_t joint, uint16_t halfMicros) override;
+    void holdPulses() override;
+    void releasePulses() override;
+    bool pulsesHeld() override;
+    bool lastPulsesEmitted() override;
+    bool stopButtonPressed() override;
     bool imuAccel(int16_t accelMg[3]) override;
     void readSettings(uint16_t address, uint8_t *data, uint16_t length) override;
     void writeSettings(uint16_t address, const uint8_t *data, uint16_t length) override;

@@ -8,6 +8,7 @@
 #include "imu.h"
 #include "serial.h"
 #include "servo.h"
+#include "stopbutton.h"
 #include "watchdog.h"
 
 #include "logic/controller.h"
@@ -26,6 +27,7 @@ int main()
     board::clockInit();
     board::serialInit();
     board::servoInit();
+    board::stopButtonInit();
     board::imuInit();
     sei();
     board::watchdogEnable();

@@ -1,6 +1,9 @@
 #include "serial.h"
 
 #include "clock.h"
+#include "servo.h"
+
+#include "protocol/stopdetector.h"
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
@@ -18,6 +21,7 @@ uint8_t s_rxBuffer[kSerialRxBufferBytes];
 volatile uint8_t s_rxHead = 0; // written by the RX ISR
 uint8_t s_rxTail = 0;          // written by the main loop
 volatile uint32_t s_lastRxMs = 0; // [ms] written by the RX ISR
+proto::StopDetector s_stopDetector; // used by the RX ISR only
 
 uint8_t s_txBuffer[kSerialTxBufferBytes];
 uint8_t s_txHead = 0;          // written by the main loop
@@ -80,6 +84,9 @@ ISR(USART0_RX_vect)
 {
     const uint8_t byte = UDR0;
     s_lastRxMs = clockMillis(); // interrupts are off here: the atomic read restores that
+    // STOP holds the servos here, not when the main loop gets to the frame (servo.h).
+    if (s_stopDetector.feed(byte))
+        servoHold();
     const uint8_t next = static_cast<uint8_t>(s_rxHead + 1);
     // A full ring drops the byte: the host's flow control must prevent this, and the
     // frame CRC turns any loss into a NAK rather than a wrong motion.

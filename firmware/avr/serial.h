@@ -1,6 +1,8 @@
 #pragma once
 // UART0 (USB on the Mega) at 115200 baud 8N1, interrupt driven, GRBL style: the RX
 // interrupt fills a static ring, the UDRE interrupt drains another. Nothing blocks.
+// The RX interrupt also recognises a STOP frame (protocol/stopdetector.h) and holds the
+// servos on its last byte.
 
 #include <stdint.h>
 

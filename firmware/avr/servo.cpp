@@ -37,18 +37,23 @@ volatile uint8_t *ddrOf(const ServoPin &pin)
 }
 
 volatile uint8_t s_framesPending = 0;
-// Requested widths [0.5 us ticks], 0 = no pulse. The COMPC interrupt applies them late in
-// the frame, after every pulse has ended: connecting a pin mid-pulse would emit a
+// Requested widths [0.5 us ticks], 0 = no pulse. The COMPC interrupt applies them at the
+// end of the frame, after every pulse has ended: connecting a pin mid-pulse would emit a
 // truncated pulse (a jerk toward another angle), disconnecting one would cut the last
 // short. Written there, an OCR value also takes effect at the same next frame whether
 // or not the part double-buffers OCR (the ATmega2560 does, simavr does not).
 uint16_t s_pulseHalfMicros[kServoCount] = {};
+// A hold keeps the widths last applied: COMPC applies nothing while it is set. Applying
+// as late as possible is what makes a hold latched anywhere in a frame reach the very
+// next frame, so no frame starting more than kApplyLead after a hold has a new width.
+volatile bool s_held = false;
+volatile bool s_applied = true; // the widths last requested have been applied
 
 constexpr uint16_t kTop = kServoFrameHalfMicros - 1;
-//! When requested widths are applied [0.5 us ticks after the frame start]: after the
-//! longest pulse, long before the next frame.
-constexpr uint16_t kApplyAtHalfMicros = kServoMaxPulseHalfMicros + 1000;
-static_assert(kApplyAtHalfMicros < kTop, "applied inside the frame");
+static_assert(kApplyLeadHalfMicros >= 200, "COMPC must finish before the frame ends, whatever ISR delays it");
+//! When requested widths are applied [0.5 us ticks after the frame start].
+constexpr uint16_t kApplyAtHalfMicros = kServoFrameHalfMicros - kApplyLeadHalfMicros;
+static_assert(kApplyAtHalfMicros > kServoMaxPulseHalfMicros, "applied after the longest pulse");
 
 } // namespace
 
@@ -83,7 +88,31 @@ void servoSetPulse(uint8_t joint, uint16_t halfMicros)
         return;
     if (halfMicros > kServoMaxPulseHalfMicros)
         halfMicros = kServoMaxPulseHalfMicros;
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { s_pulseHalfMicros[joint] = halfMicros; }
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+        s_pulseHalfMicros[joint] = halfMicros;
+        s_applied = false;
+    }
+}
+
+void servoHold()
+{
+    s_held = true;
+}
+
+void servoRelease()
+{
+    s_held = false;
+}
+
+bool servoHeld()
+{
+    return s_held;
+}
+
+bool servoLastApplied()
+{
+    return s_applied;
 }
 
 bool servoTakeFrame()
@@ -110,6 +139,9 @@ ISR(TIMER1_OVF_vect)
 ISR(TIMER1_COMPC_vect)
 {
     using namespace board;
+    if (s_held)
+        return;
+    s_applied = true;
     for (uint8_t joint = 0; joint < kServoCount; ++joint) {
         const CompareUnit &unit = kUnits[joint];
         const uint16_t halfMicros = s_pulseHalfMicros[joint];

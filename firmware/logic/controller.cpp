@@ -41,7 +41,10 @@ void Controller::receive(uint8_t byte)
 
 void Controller::servoTick()
 {
-    checkHostSilence(m_platform.millisNow());
+    for (uint8_t j = 0; j < proto::kJointCount; ++j)
+        m_previousCdeg[j] = m_commandedCdeg[j];
+    m_previousPowered = m_powered;
+    checkHolds(m_platform.millisNow());
     if (m_state == proto::State::Running) {
         int16_t targetCdeg[proto::kJointCount];
         if (m_player.pop(targetCdeg)) {
@@ -62,7 +65,7 @@ void Controller::servoTick()
 void Controller::poll()
 {
     const uint32_t nowMs = m_platform.millisNow();
-    checkHostSilence(nowMs);
+    checkHolds(nowMs);
     if (m_statusDue) {
         m_statusDue = false;
         if (connected(nowMs))
@@ -80,7 +83,8 @@ proto::Status Controller::status()
                                    | (imuOk ? proto::kFlagImuOk : 0)
                                    | (m_starved ? proto::kFlagStarved : 0)
                                    | (m_powered ? proto::kFlagServosPowered : 0)
-                                   | (m_state == proto::State::Stopped ? proto::kFlagStopLatched : 0));
+                                   | (m_state == proto::State::Stopped ? proto::kFlagStopLatched : 0)
+                                   | (m_platform.stopButtonPressed() ? proto::kFlagStopButton : 0));
     s.fault = m_fault;
     for (uint8_t j = 0; j < proto::kJointCount; ++j)
         s.commandedCdeg[j] = m_commandedCdeg[j];
@@ -117,6 +121,38 @@ void Controller::checkHostSilence(uint32_t nowMs)
     if (m_state == proto::State::Running && nowMs - m_lastFrameMs >= proto::kHostTimeoutMs) {
         m_state = proto::State::Fault;
         m_fault = proto::Code::HostSilent;
+        flush();
+        holdServos();
+    }
+}
+
+void Controller::checkHolds(uint32_t nowMs)
+{
+    checkHostSilence(nowMs);
+    // The button's interrupt has held already; this is the poll behind it.
+    if (m_platform.stopButtonPressed())
+        m_platform.holdPulses();
+    if (m_platform.pulsesHeld() && !m_holding)
+        followHold();
+}
+
+void Controller::holdServos()
+{
+    m_platform.holdPulses();
+    if (!m_holding)
+        followHold();
+}
+
+void Controller::followHold()
+{
+    m_holding = true;
+    if (!m_platform.lastPulsesEmitted()) {
+        for (uint8_t j = 0; j < proto::kJointCount; ++j)
+            m_commandedCdeg[j] = m_previousCdeg[j];
+        m_powered = m_previousPowered;
+    }
+    if (m_state != proto::State::Stopped && m_state != proto::State::Fault) {
+        m_state = proto::State::Stopped;
         flush();
     }
 }

@@ -15,7 +15,7 @@
 namespace fw {
 
 const uint8_t kFirmwareVersionMajor = 0;
-const uint8_t kFirmwareVersionMinor = 1;
+const uint8_t kFirmwareVersionMinor = 2;
 const uint8_t kFirmwareVersionPatch = 0;
 
 class Controller
@@ -63,6 +63,14 @@ private:
     bool allConfigured() const;
     bool connected(uint32_t nowMs) const;
     void checkHostSilence(uint32_t nowMs);
+    //! Host silence, the STOP button and a hold the board latched by itself, at every
+    //! tick and poll.
+    void checkHolds(uint32_t nowMs);
+    //! Holds the servos now (STOP, fault) and follows the hold.
+    void holdServos();
+    //! The servos are held, by the controller or the board: commanded angles become the
+    //! emitted ones again, and any state but FAULT becomes STOPPED.
+    void followHold();
     void playSetpoint(const int16_t targetCdeg[proto::kJointCount]);
     void outputPulses();
     void flush();
@@ -85,6 +93,11 @@ private:
     proto::Code m_fault = proto::Code::Ok;
     int16_t m_commandedCdeg[proto::kJointCount] = {}; //!< [0.01 deg]
     bool m_powered = false;           //!< pulses on (after the first played setpoint)
+    //! Commanded angles and power before this tick's setpoint: what the servos keep if a
+    //! hold drops the setpoint's widths before they are emitted [0.01 deg].
+    int16_t m_previousCdeg[proto::kJointCount] = {};
+    bool m_previousPowered = false;
+    bool m_holding = false;           //!< the hold in force is followed; ends with CLEAR
     bool m_starved = false;           //!< RUNNING with an empty buffer: holding
     bool m_heardHost = false;         //!< a valid frame arrived since begin()
     uint32_t m_lastFrameMs = 0;       //!< [ms] arrival of the last valid host frame

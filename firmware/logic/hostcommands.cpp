@@ -120,6 +120,7 @@ void Controller::handleStop(uint8_t seq)
 {
     m_state = State::Stopped;
     flush();
+    holdServos();
     sendAck(static_cast<uint8_t>(MsgType::Stop), seq);
 }
 
@@ -128,9 +129,13 @@ void Controller::handleClear(uint8_t seq)
     const uint8_t type = static_cast<uint8_t>(MsgType::Clear);
     if (m_state == State::Running)
         return sendNak(type, seq, Code::BadState);
+    if (m_platform.stopButtonPressed())
+        return sendNak(type, seq, Code::StopButton);
     m_state = State::Idle;
     m_fault = Code::Ok;
     flush();
+    m_platform.releasePulses();
+    m_holding = false;
     sendAck(type, seq);
 }
 

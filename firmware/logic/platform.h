@@ -30,6 +30,20 @@ public:
     //! 0 = no pulse (servo unpowered, as at power-up).
     virtual void setServoPulse(uint8_t joint, uint16_t halfMicros) = 0;
 
+    //! Keeps every servo at the pulse it is emitting now, until releasePulses(): widths set
+    //! and not yet emitted are dropped. The board may latch such a hold by itself, sooner
+    //! than the controller could (a STOP frame in the receive interrupt, the STOP button).
+    virtual void holdPulses() = 0;
+    virtual void releasePulses() = 0;
+    //! True while a hold is in force, whoever latched it.
+    virtual bool pulsesHeld() = 0;
+    //! True when the widths set last reached the servos before any hold (false: dropped).
+    virtual bool lastPulsesEmitted() = 0;
+
+    //! The wired STOP button: true while pressed or its wire is cut, and until it has been
+    //! released for the board's debounce time; false on a board without one.
+    virtual bool stopButtonPressed() = 0;
+
     //! Latest accelerometer sample [mg] in the sensor frame; false when the IMU is
     //! missing or did not answer in time.
     virtual bool imuAccel(int16_t accelMg[3]) = 0;

@@ -6,7 +6,7 @@ if(NOT TARGET firmware OR NOT TARGET spoonbot-sim)
 endif()
 get_property(firmware_elf GLOBAL PROPERTY SPOONBOT_FIRMWARE_ELF)
 
-add_library(spoonbot_hilsession STATIC hilsession.cpp hilsession.h hiltestsupport.h)
+add_library(spoonbot_hilsession STATIC hilsession.cpp hilsession.h hiltestsupport.h holdlatency.h)
 target_link_libraries(spoonbot_hilsession PUBLIC Qt6::Test Qt6::SerialPort spoonbot_protocol)
 target_compile_definitions(spoonbot_hilsession PRIVATE
     SPOONBOT_SIM_PATH="$<TARGET_FILE:spoonbot-sim>"
@@ -14,10 +14,17 @@ target_compile_definitions(spoonbot_hilsession PRIVATE
 add_dependencies(spoonbot_hilsession firmware spoonbot-sim)
 spoonbot_set_warnings(spoonbot_hilsession)
 
-foreach(suite tst_hillink tst_hilmotion tst_hilsafety)
+foreach(suite tst_hillink tst_hilmotion tst_hilsafety tst_hilstop tst_hilbutton)
     spoonbot_add_qtest(NAME ${suite} SOURCES ${suite}.cpp
                        LIBS spoonbot_hilsession spoonbot_firmware_logic LABELS hil)
 endforeach()
+
+# The 100-run STOP latency measurement of issue #16 (minutes; not part of ctest).
+add_custom_target(hil-stop-latency
+    COMMAND ${CMAKE_COMMAND} -E env SPOONBOT_HIL_RUNS=100 QT_QPA_PLATFORM=offscreen
+            $<TARGET_FILE:tst_hilstop>
+    DEPENDS tst_hilstop
+    USES_TERMINAL)
 
 # The robot link (core/link) end to end over the emulator's pty.
 spoonbot_add_qtest(NAME tst_link_hil

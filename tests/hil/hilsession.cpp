@@ -36,13 +36,13 @@ HilSession::~HilSession()
     }
 }
 
-bool HilSession::start(QString *why)
+bool HilSession::start(QString *why, const QStringList &harnessArguments)
 {
     const QString link = m_dir.filePath(QStringLiteral("uart0"));
     connect(&m_harness, &QProcess::readyReadStandardOutput, this, &HilSession::readHarness);
     m_harness.setProcessChannelMode(QProcess::ForwardedErrorChannel);
     m_harness.start(QStringLiteral(SPOONBOT_SIM_PATH),
-                    {QStringLiteral(SPOONBOT_FIRMWARE_ELF), link});
+                    QStringList{QStringLiteral(SPOONBOT_FIRMWARE_ELF), link} + harnessArguments);
     if (!QTest::qWaitFor([this] { return !m_ptyPath.isEmpty(); }, kHarnessStartMs)) {
         *why = QStringLiteral("spoonbot-sim printed no pty within %1 ms").arg(kHarnessStartMs);
         return false;
@@ -74,6 +74,11 @@ bool HilSession::start(QString *why)
     }
     *why = QStringLiteral("no HELLO in answer to %1 HELLO_REQUESTs").arg(kHelloAttempts);
     return false;
+}
+
+void HilSession::command(const QByteArray &line)
+{
+    m_harness.write(line + '\n');
 }
 
 uint8_t HilSession::sendCommand(proto::MsgType type)
@@ -247,6 +252,19 @@ double HilSession::rxTimeUs(qint64 index)
     return reported ? tUs : -1.0;
 }
 
+double HilSession::earliestArrivalUs(qint64 index)
+{
+    if (rxTimeUs(index) < 0.0)
+        return -1.0;
+    qint64 first = 0;
+    for (const RxChunk &chunk : m_rx) {
+        if (index < first + chunk.bytes)
+            return chunk.tUs + double(index - first) * kUartByteUs;
+        first += chunk.bytes;
+    }
+    return -1.0;
+}
+
 double HilSession::pulseAt(int joint, double tUs) const
 {
     double pulse = 0.0;
@@ -272,7 +290,7 @@ void HilSession::readHarness()
             continue;
         }
         if (fields.size() < 2 || !(kind == "pwm" || kind == "rx" || kind == "tx"
-                                   || kind == "connect" || kind == "reset"))
+                                   || kind == "connect" || kind == "reset" || kind == "button"))
             continue; // simavr's own chatter ("Loaded ... .text")
         const double tUs = fields[1].toDouble();
         m_nowUs = std::max(m_nowUs, tUs);
@@ -280,6 +298,8 @@ void HilSession::readHarness()
             m_pwm.append({tUs, fields[2].toInt(), fields[3].toDouble()});
         else if (kind == "rx" && fields.size() == 3)
             m_rx.append({tUs, fields[2].toLongLong()});
+        else if (kind == "button" && fields.size() == 3)
+            m_button.append({tUs, fields[2] == "1"});
         else if (kind == "connect")
             m_connected = true;
         else if (kind == "reset")

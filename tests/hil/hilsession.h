@@ -32,6 +32,13 @@ struct PwmEvent
     double pulseUs = 0.0; //!< [us], 0 = no pulse
 };
 
+//! "button" line of the harness: the STOP button's contact opened (pressed) or closed.
+struct ButtonEvent
+{
+    double tUs = 0.0; //!< [us] emulated time
+    bool open = false;
+};
+
 struct RxFrame
 {
     uint8_t type = 0;
@@ -61,9 +68,19 @@ public:
 
     ~HilSession() override;
 
-    //! Starts the harness, opens the port and does the HELLO handshake; on failure
-    //! returns false with the reason in `why`.
-    bool start(QString *why);
+    //! Bytes per second of the emulated UART: UBRR 16 with U2X gives 117647 baud, 10 bits
+    //! per byte; one byte takes kUartByteUs [us].
+    static constexpr double kUartByteUs = 10.0 * 1e6 / 117647.0;
+
+    //! Starts the harness (with `harnessArguments` after its two positional ones), opens
+    //! the port and does the HELLO handshake; on failure returns false with the reason in
+    //! `why`.
+    bool start(QString *why, const QStringList &harnessArguments = {});
+
+    //! Writes one command line to the harness (firmware/sim/controlinput.h).
+    void command(const QByteArray &line);
+    //! Every STOP button edge the harness applied, in order.
+    const QList<ButtonEvent> &buttonEvents() const { return m_button; }
 
     //! HELLO received in start().
     const proto::Hello &hello() const { return m_hello; }
@@ -112,6 +129,10 @@ public:
     //! Emulated time at which host byte `index` (0-based) entered the UART [us]; waits
     //! for the harness's report; -1 after kWaitMs.
     double rxTimeUs(qint64 index);
+    //! Earliest emulated time at which host byte `index` can have reached the MCU [us]:
+    //! its chunk entered the UART at rxTimeUs and the bytes before it in the chunk go
+    //! first, one kUartByteUs each. -1 after kWaitMs.
+    double earliestArrivalUs(qint64 index);
     //! Latest emulated time reported by the harness [us].
     double nowUs() const { return m_nowUs; }
     //! Waits for `wallMs` of real time, processing events.
@@ -134,6 +155,7 @@ private:
     QByteArray m_harnessLine;
     QList<RxFrame> m_frames;
     QList<PwmEvent> m_pwm;
+    QList<ButtonEvent> m_button;
     struct RxChunk
     {
         double tUs = 0.0; //!< [us]

@@ -84,7 +84,7 @@ private:
             QTimer::singleShot(0, this, [this] { talk(); });
         } else if (m_kind == Kind::OtherVersion) {
             proto::Hello hello;
-            hello.protocolVersion = 2;
+            hello.protocolVersion = static_cast<std::uint8_t>(proto::kProtocolVersion + 1);
             hello.bufferSetpoints = 64;
             hello.bufferBytes = 255;
             std::uint8_t wire[proto::kMaxWireFrameBytes];

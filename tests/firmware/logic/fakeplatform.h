@@ -41,7 +41,22 @@ public:
     }
     uint16_t sendSpace() override { return txSpace; }
     uint16_t receiveCapacity() override { return 255; }
-    void setServoPulse(uint8_t joint, uint16_t halfMicros) override { pulses.at(joint) = halfMicros; }
+    void setServoPulse(uint8_t joint, uint16_t halfMicros) override
+    {
+        if (held)
+            emitted = false; // as the board: a width set during a hold never reaches a servo
+        else
+            pulses.at(joint) = halfMicros;
+    }
+    void holdPulses() override { held = true; }
+    void releasePulses() override
+    {
+        held = false;
+        emitted = true;
+    }
+    bool pulsesHeld() override { return held; }
+    bool lastPulsesEmitted() override { return emitted; }
+    bool stopButtonPressed() override { return buttonPressed; }
     bool imuAccel(int16_t accelMg[3]) override
     {
         std::memcpy(accelMg, accel.data(), sizeof(int16_t) * 3);
@@ -67,6 +82,9 @@ public:
     std::array<int16_t, 3> accel{{12, -34, 1000}}; //!< [mg]
     bool imuOk = true;
     int settingsWrites = 0;
+    bool held = false;                  //!< a hold is in force
+    bool emitted = true;                //!< the last widths set reached the servos
+    bool buttonPressed = false;
 
 private:
     std::array<uint8_t, 4096> m_storage{};

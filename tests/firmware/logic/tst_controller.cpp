@@ -31,7 +31,7 @@ private slots:
         QCOMPARE(r.type, uint8_t(MsgType::Hello));
         proto::Hello hello;
         QVERIFY(hello.unpack(r.body.data(), uint8_t(r.body.size())));
-        QCOMPARE(hello.protocolVersion, uint8_t(1));
+        QCOMPARE(hello.protocolVersion, uint8_t(2));
         QCOMPARE(hello.jointCount, uint8_t(5));
         QCOMPARE(hello.bufferSetpoints, uint16_t(64));
         QCOMPARE(hello.bufferBytes, uint16_t(255));
