@@ -76,6 +76,9 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     connect(m_stopBar, &StopBar::stopClicked, &s, &session::FeedingSession::stop);
     connect(m_stopBar, &StopBar::clearClicked, &s, &session::FeedingSession::clearStop);
     connect(&s, &session::FeedingSession::stateChanged, this, &MainWindow::showState);
+    connect(&s, &session::FeedingSession::stopButtonChanged, this, &MainWindow::showState);
+    connect(&s, &session::FeedingSession::clearRefused, this,
+            [this](const QString &reason) { m_stopBar->setStateText(reason, StatusSeverity::Fault); });
     connect(&s, &session::FeedingSession::phaseChanged, this, &MainWindow::showState);
     connect(&s, &session::FeedingSession::profileChanged, this, &MainWindow::showProfile);
     connect(&s, &session::FeedingSession::cycleStarted, this, [this] {
@@ -193,6 +196,10 @@ void MainWindow::showState()
     case SessionState::NotConnected:
     case SessionState::Connecting: severity = StatusSeverity::Warning; break;
     case SessionState::Ready: break;
+    }
+    if (s.stopButtonPressed()) { // whatever else holds the arm, this must be released first
+        text = tr("STOP button pressed on the robot — the arm holds still.");
+        severity = StatusSeverity::Fault;
     }
     m_stopBar->setStateText(text, severity);
     m_stopBar->setLatched(state == SessionState::Stopped || state == SessionState::Fault);

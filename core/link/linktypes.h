@@ -96,6 +96,7 @@ struct Telemetry
     bool starved = false;
     bool servosPowered = false;
     bool stopLatched = false;
+    bool stopButton = false;   //!< the STOP button on the robot is pressed (or its wire cut)
     JointVector commandedDeg = JointVector::Zero(); //!< [deg] after the firmware's limits
     int bufferFill = 0;        //!< [setpoints]
     int freeSetpoints = 0;     //!< [setpoints]

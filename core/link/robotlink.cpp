@@ -88,6 +88,7 @@ void RobotLink::connectTo(const QString &portName, const RobotModel &model)
     m_telemetry = Telemetry{};
     m_window.clear();
     m_helloSeen = false;
+    m_handshakeHeld = false;
     m_helloRequests = 0;
     m_configAckedMask = 0;
     m_configPending = m_reconfiguring = false;

@@ -140,6 +140,9 @@ private:
     qint64 m_lastHeardMs = 0;       //!< [ms] last valid firmware frame
     int m_helloRequests = 0;
     bool m_helloSeen = false;
+    //! The handshake's CONFIG was refused STOPPED: the STOP button on the robot is pressed
+    //! (its CLEAR was refused too); the handshake runs again once STATUS says it is released.
+    bool m_handshakeHeld = false;
     //! The newest command sent that sets a firmware state (STOP, CLEAR, START...): a lost
     //! older one is superseded and never resent, so a late STOP cannot follow its CLEAR.
     proto::MsgType m_lastStateCommand = proto::MsgType::Heartbeat;

@@ -133,6 +133,10 @@ void RobotLink::onAnswered(const InFlightFrame &frame, proto::State firmware, pr
     case proto::MsgType::Config:
         if (error == proto::Code::Ok || !m_transport)
             return;
+        if (error == proto::Code::Stopped && m_state == LinkState::Connecting) {
+            m_handshakeHeld = true;
+            return;
+        }
         fail(LinkErrorKind::ConfigRejected,
              QStringLiteral("the firmware on %1 rejected the configuration of joint %2: %3")
                  .arg(m_info.displayName)
@@ -144,7 +148,8 @@ void RobotLink::onAnswered(const InFlightFrame &frame, proto::State firmware, pr
         break;
     }
     const auto goal = goalOf(frame.type);
-    if (!goal || error == proto::Code::Ok || firmware == *goal)
+    // CLEAR refused while the STOP button on the robot is pressed: STATUS reports the button.
+    if (!goal || error == proto::Code::Ok || error == proto::Code::StopButton || firmware == *goal)
         return;
     if (frame.type == proto::MsgType::Start)
         abortPlan();
@@ -205,6 +210,11 @@ void RobotLink::onStatus(const proto::Frame &frame)
     t.starved = status.flags & proto::kFlagStarved;
     t.servosPowered = status.flags & proto::kFlagServosPowered;
     t.stopLatched = status.flags & proto::kFlagStopLatched;
+    t.stopButton = status.flags & proto::kFlagStopButton;
+    if (m_handshakeHeld && !t.stopButton && m_state == LinkState::Connecting) {
+        m_handshakeHeld = false;
+        sendHandshake();
+    }
     for (int j = 0; j < kJointCount; ++j)
         t.commandedDeg[j] = fromCdeg(status.commandedCdeg[j]);
     t.bufferFill = status.bufferFill;

@@ -29,8 +29,18 @@ FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, Q
                 if (m_motion && m_link.state() == link::LinkState::Faulted)
                     m_motion->end(Motion::Outcome::Failed, error.message);
             });
+    connect(&m_link, &link::RobotLink::telemetry, this, [this](const link::Telemetry &telemetry) {
+        if (telemetry.stopButton == m_stopButton)
+            return;
+        m_stopButton = telemetry.stopButton;
+        emit stopButtonChanged(m_stopButton);
+    });
     connect(&m_link, &link::RobotLink::disconnected, this, [this](const QString &reason) {
         m_faultReason = reason;
+        if (m_stopButton) { // unknown while disconnected; the next STATUS says again
+            m_stopButton = false;
+            emit stopButtonChanged(false);
+        }
         if (m_motion)
             m_motion->end(Motion::Outcome::Failed, reason);
         m_activity = Activity::None;
@@ -216,6 +226,10 @@ void FeedingSession::stop()
 
 void FeedingSession::clearStop()
 {
+    if (m_stopButton) {
+        emit clearRefused(tr("The STOP button on the robot is pressed: release it, then press Clear stop."));
+        return;
+    }
     if (m_stoppedAt && m_profile && m_profile->homeDeg && atPose(holdingDeg(), *m_profile->homeDeg))
         m_stoppedAt.reset(); // stopped before it left home
     m_stopLatched = false;

@@ -70,7 +70,11 @@ public:
     void resume();
     //! Stops at once and latches, whatever the link's state, until clearStop().
     void stop();
+    //! Clears a latched stop or fault; refused (clearRefused) while the STOP button on the
+    //! robot is pressed, which the firmware would refuse too.
     void clearStop();
+    //! The STOP button on the robot is pressed or its wire cut (STATUS of the firmware).
+    bool stopButtonPressed() const { return m_stopButton; }
     //! True after a STOP left a cycle on its way (bowl, transit, mouth) until the spoon is
     //! home again; meanwhile Feed is refused and these two are offered.
     bool needsWayBack() const { return m_stoppedAt.has_value(); }
@@ -110,6 +114,10 @@ signals:
     void cycleFinished();
     //! A teach move reached its target (none queued after it).
     void moveFinished();
+    //! The STOP button on the robot was pressed or released.
+    void stopButtonChanged(bool pressed);
+    //! clearStop() did nothing, for `reason`.
+    void clearRefused(const QString &reason);
 
 private:
     //! Latches STOP and forgets every motion in progress or queued (no signal).
@@ -136,6 +144,7 @@ private:
     SessionState m_state = SessionState::NotConnected;
     Activity m_activity = Activity::None;
     bool m_stopLatched = false;
+    bool m_stopButton = false;
     bool m_waitingForDone = false;
     CaregiverPhase m_phase = CaregiverPhase::None;
     double m_progress = 0.0;

@@ -876,6 +876,10 @@
         <translation>GESTOPPT — der Arm steht still. Drücken Sie „Stopp aufheben“, wenn es sicher ist.</translation>
     </message>
     <message>
+        <source>STOP button pressed on the robot — the arm holds still.</source>
+        <translation>STOPP-Taster am Roboter gedrückt — der Arm steht still.</translation>
+    </message>
+    <message>
         <location line="+4"/>
         <source>Fault: %1</source>
         <translation>Störung: %1</translation>
@@ -1851,6 +1855,10 @@
         <location filename="../../core/session/feedingsession.cpp" line="+59"/>
         <source>Stopped. Press Clear stop when it is safe.</source>
         <translation>Gestoppt. Drücken Sie Stopp aufheben, sobald es sicher ist.</translation>
+    </message>
+    <message>
+        <source>The STOP button on the robot is pressed: release it, then press Clear stop.</source>
+        <translation>Der STOPP-Taster am Roboter ist gedrückt: lösen Sie ihn, dann drücken Sie Stopp aufheben.</translation>
     </message>
     <message>
         <location line="+1"/>

@@ -5,3 +5,4 @@ spoonbot_add_qtest(NAME tst_linkfaults SOURCES tst_linkfaults.cpp faultytranspor
                    LIBS spoonbot_sim)
 # Minutes of emulated motion (seconds of wall time): opt-in, `ctest -L soak`.
 spoonbot_add_qtest(NAME tst_linksoak SOURCES tst_linksoak.cpp simbench.h LIBS spoonbot_sim LABELS soak)
+spoonbot_add_qtest(NAME tst_linkstopbutton SOURCES tst_linkstopbutton.cpp simbench.h LIBS spoonbot_sim)
