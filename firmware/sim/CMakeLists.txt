@@ -1,11 +1,9 @@
 # spoonbot-sim: the simavr harness that runs the real firmware for the emulator tests.
 add_executable(spoonbot-sim
-    controlinput.cpp controlinput.h
     eventlog.cpp eventlog.h
     main.cpp
     ptybridge.cpp ptybridge.h
     pwmrecorder.cpp pwmrecorder.h
-    stopbuttonpin.cpp stopbuttonpin.h
     wallclockpacer.cpp wallclockpacer.h)
 target_include_directories(spoonbot-sim PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
 target_link_libraries(spoonbot-sim PRIVATE PkgConfig::SIMAVR util)

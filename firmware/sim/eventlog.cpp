@@ -57,10 +57,4 @@ void EventLog::reset(double tUs)
     std::fflush(stdout);
 }
 
-void EventLog::button(double tUs, bool open)
-{
-    std::printf("button %.1f %d\n", tUs, open ? 1 : 0);
-    std::fflush(stdout);
-}
-
 } // namespace sim

@@ -8,8 +8,6 @@
 //   pwm <t_us> <joint> <pulse_us>  from the frame starting at t the pulse is pulse_us
 //                                  (0 = no pulse); printed only when it changes
 //   reset <t_us>                   the firmware reset itself (watchdog)
-//   button <t_us> <open>           the STOP button's contact opened (1: pressed or wire
-//                                  cut) or closed (0) at t
 // t_us is emulated time since power-up [us].
 
 #include <cstdint>
@@ -31,7 +29,6 @@ public:
     void tx(double tUs, std::size_t bytes);
     void pwm(double tUs, int joint, double pulseUs);
     void reset(double tUs);
-    void button(double tUs, bool open);
 
 private:
     std::FILE *m_csv = nullptr;

@@ -1,18 +1,14 @@
 // spoonbot-sim: runs the real firmware .elf on an emulated ATmega2560 at 16 MHz real
 // time, bridges UART0 to a pty and reports servo pulses and UART traffic (eventlog.h).
 //
-//   spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR] [--button-open]
+//   spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]
 //
 // PTY_LINK is a symlink created to the pty, so several harnesses can run side by side.
-// --button-open powers up with the STOP button pressed; stdin takes commands
-// (controlinput.h).
 // Runs until SIGTERM/SIGINT or until the firmware crashes.
 
-#include "controlinput.h"
 #include "eventlog.h"
 #include "ptybridge.h"
 #include "pwmrecorder.h"
-#include "stopbuttonpin.h"
 #include "wallclockpacer.h"
 
 #include <avr_extint.h>
@@ -45,7 +41,6 @@ struct Options
     std::string ptyLink;
     std::string pwmCsv;
     double speed = 1.0; //!< emulated seconds per wall second
-    bool buttonOpen = false; //!< STOP button pressed from power-up on
 };
 
 bool parse(int argc, char **argv, Options &options)
@@ -61,8 +56,6 @@ bool parse(int argc, char **argv, Options &options)
                 std::fprintf(stderr, "spoonbot-sim: --speed is %s; must be > 0\n", argv[i]);
                 return false;
             }
-        } else if (arg == "--button-open") {
-            options.buttonOpen = true;
         } else if (positional == 0) {
             options.elfPath = arg;
             ++positional;
@@ -83,8 +76,7 @@ int main(int argc, char **argv)
     Options options;
     if (!parse(argc, argv, options)) {
         std::fprintf(stderr,
-                     "usage: spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR] "
-                     "[--button-open]\n");
+                     "usage: spoonbot-sim FIRMWARE.elf PTY_LINK [--pwm-csv FILE] [--speed FACTOR]\n");
         return 2;
     }
 
@@ -103,8 +95,9 @@ int main(int argc, char **argv)
     avr_load_firmware(avr, &firmware);
     avr->frequency = kCpuHz; // the .elf carries no .mmcu section to set it
     // INT4/INT5 share pins 2/3 with servo outputs; simavr re-polls a low pin every few
-    // cycles for level-triggered interrupts, which slows the emulation below real time.
-    // The firmware uses none (the STOP button's INT2 is edge-triggered).
+    // cycles for the (unused, disabled) level-triggered interrupts, which slows the
+    // emulation below real time. The firmware uses none (the STOP button's INT2 is
+    // edge-triggered; this harness leaves its pin, D19, low: the button closed).
     for (uint8_t extint = 0; extint < kExternalInterrupts; ++extint)
         avr_extint_set_strict_lvl_trig(avr, extint, 0);
 
@@ -115,13 +108,8 @@ int main(int argc, char **argv)
     }
     sim::PwmRecorder pwm(avr, log);
     sim::PtyBridge bridge(avr, log);
-    sim::StopButtonPin button(avr, log);
-    sim::ControlInput control(button);
-    if (!pwm.attach() || !button.attach() || !bridge.open(options.ptyLink, '0'))
+    if (!pwm.attach() || !bridge.open(options.ptyLink, '0'))
         return 1;
-    if (options.buttonOpen)
-        button.setOpen(true);
-    control.open();
     log.pty(bridge.slavePath());
 
     std::signal(SIGTERM, onSignal);
@@ -141,7 +129,6 @@ int main(int argc, char **argv)
                 log.reset(nowUs());
         }
         pwm.checkSilence();
-        control.service();
         if (bridge.service(pacer.aheadMs(avr->cycle))) {
             avr_reset(avr);
             log.connect(nowUs());

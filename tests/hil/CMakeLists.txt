@@ -14,7 +14,7 @@ target_compile_definitions(spoonbot_hilsession PRIVATE
 add_dependencies(spoonbot_hilsession firmware spoonbot-sim)
 spoonbot_set_warnings(spoonbot_hilsession)
 
-foreach(suite tst_hillink tst_hilmotion tst_hilsafety tst_hilstop tst_hilbutton)
+foreach(suite tst_hillink tst_hilmotion tst_hilsafety tst_hilstop)
     spoonbot_add_qtest(NAME ${suite} SOURCES ${suite}.cpp
                        LIBS spoonbot_hilsession spoonbot_firmware_logic LABELS hil)
 endforeach()

@@ -36,13 +36,13 @@ HilSession::~HilSession()
     }
 }
 
-bool HilSession::start(QString *why, const QStringList &harnessArguments)
+bool HilSession::start(QString *why)
 {
     const QString link = m_dir.filePath(QStringLiteral("uart0"));
     connect(&m_harness, &QProcess::readyReadStandardOutput, this, &HilSession::readHarness);
     m_harness.setProcessChannelMode(QProcess::ForwardedErrorChannel);
     m_harness.start(QStringLiteral(SPOONBOT_SIM_PATH),
-                    QStringList{QStringLiteral(SPOONBOT_FIRMWARE_ELF), link} + harnessArguments);
+                    {QStringLiteral(SPOONBOT_FIRMWARE_ELF), link});
     if (!QTest::qWaitFor([this] { return !m_ptyPath.isEmpty(); }, kHarnessStartMs)) {
         *why = QStringLiteral("spoonbot-sim printed no pty within %1 ms").arg(kHarnessStartMs);
         return false;
@@ -74,11 +74,6 @@ bool HilSession::start(QString *why, const QStringList &harnessArguments)
     }
     *why = QStringLiteral("no HELLO in answer to %1 HELLO_REQUESTs").arg(kHelloAttempts);
     return false;
-}
-
-void HilSession::command(const QByteArray &line)
-{
-    m_harness.write(line + '\n');
 }
 
 uint8_t HilSession::sendCommand(proto::MsgType type)
@@ -290,7 +285,7 @@ void HilSession::readHarness()
             continue;
         }
         if (fields.size() < 2 || !(kind == "pwm" || kind == "rx" || kind == "tx"
-                                   || kind == "connect" || kind == "reset" || kind == "button"))
+                                   || kind == "connect" || kind == "reset"))
             continue; // simavr's own chatter ("Loaded ... .text")
         const double tUs = fields[1].toDouble();
         m_nowUs = std::max(m_nowUs, tUs);
@@ -298,8 +293,6 @@ void HilSession::readHarness()
             m_pwm.append({tUs, fields[2].toInt(), fields[3].toDouble()});
         else if (kind == "rx" && fields.size() == 3)
             m_rx.append({tUs, fields[2].toLongLong()});
-        else if (kind == "button" && fields.size() == 3)
-            m_button.append({tUs, fields[2] == "1"});
         else if (kind == "connect")
             m_connected = true;
         else if (kind == "reset")

@@ -32,13 +32,6 @@ struct PwmEvent
     double pulseUs = 0.0; //!< [us], 0 = no pulse
 };
 
-//! "button" line of the harness: the STOP button's contact opened (pressed) or closed.
-struct ButtonEvent
-{
-    double tUs = 0.0; //!< [us] emulated time
-    bool open = false;
-};
-
 struct RxFrame
 {
     uint8_t type = 0;
@@ -72,15 +65,9 @@ public:
     //! per byte; one byte takes kUartByteUs [us].
     static constexpr double kUartByteUs = 10.0 * 1e6 / 117647.0;
 
-    //! Starts the harness (with `harnessArguments` after its two positional ones), opens
-    //! the port and does the HELLO handshake; on failure returns false with the reason in
-    //! `why`.
-    bool start(QString *why, const QStringList &harnessArguments = {});
-
-    //! Writes one command line to the harness (firmware/sim/controlinput.h).
-    void command(const QByteArray &line);
-    //! Every STOP button edge the harness applied, in order.
-    const QList<ButtonEvent> &buttonEvents() const { return m_button; }
+    //! Starts the harness, opens the port and does the HELLO handshake; on failure
+    //! returns false with the reason in `why`.
+    bool start(QString *why);
 
     //! HELLO received in start().
     const proto::Hello &hello() const { return m_hello; }
@@ -155,7 +142,6 @@ private:
     QByteArray m_harnessLine;
     QList<RxFrame> m_frames;
     QList<PwmEvent> m_pwm;
-    QList<ButtonEvent> m_button;
     struct RxChunk
     {
         double tUs = 0.0; //!< [us]

@@ -60,9 +60,15 @@ void TestHilStop::stopHoldsWithinOneMillisecond()
         QVERIFY(reply);
         const auto ack = unpackFrame<proto::Ack>(*reply);
         QVERIFY(ack);
-        QVERIFY2(ack->state == proto::State::Stopped,
-                 qPrintable(QStringLiteral("run %1: the reply to STOP (seq %2) says state %3")
-                                .arg(run).arg(stopSeq).arg(int(ack->state))));
+        if (ack->state != proto::State::Stopped) {
+            // Diagnosis: did the firmware see damaged frames (bytes lost on the way in)?
+            const auto status = m_session->waitStatus(m_session->frameCount(), [](const proto::Status &) { return true; });
+            QVERIFY(status);
+            QFAIL(qPrintable(QStringLiteral("run %1: the reply to STOP (seq %2) says state %3; the firmware "
+                                            "counted %4 CRC, %5 framing, %6 overlong, %7 message errors")
+                                 .arg(run).arg(stopSeq).arg(int(ack->state)).arg(status->rxCrcErrors)
+                                 .arg(status->rxFramingErrors).arg(status->rxOverlong).arg(status->rxMessageErrors)));
+        }
         const double stopUs = m_session->earliestArrivalUs(stopLastByte);
         QVERIFY(stopUs > movingSince);
         QVERIFY(m_session->waitUntilUs(stopUs + 5 * kFrameUs));
