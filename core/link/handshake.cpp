@@ -35,6 +35,7 @@ void Handshake::begin(const QString &portName, const QString &displayName, qint6
     m_openedMs = openedMs;
     m_helloRequests = 0;
     m_helloSeen = false;
+    m_held = false;
     m_configAckedMask = 0;
     m_configPending = m_reconfiguring = false;
 }
@@ -71,12 +72,22 @@ Handshake::Hello Handshake::onHello(const proto::Frame &frame, std::vector<InFli
     m_info.maxSetpointsPerFrame = hello.maxSetpointsPerFrame;
     m_channel.window().setWindowBytes(static_cast<std::uint16_t>(hello.bufferBytes));
     m_channel.window().setFreeSetpoints(0); // known from the first reply
-    // A known state whatever the board was doing: hold, flush, IDLE; then the calibration.
+    m_configPending = m_reconfiguring = false; // this handshake sends the current model
+    sendHandshake();
+    return restarted ? Hello::Restarted : Hello::Configuring;
+}
+
+void Handshake::sendHandshake()
+{
     m_channel.sendCommand(proto::MsgType::Stop);
     m_channel.sendCommand(proto::MsgType::Clear);
-    m_configPending = m_reconfiguring = false; // this handshake sends the current model
     sendAllConfigs();
-    return restarted ? Hello::Restarted : Hello::Configuring;
+}
+
+void Handshake::retryAfterHold()
+{
+    m_held = false;
+    sendHandshake();
 }
 
 bool Handshake::waitForHello(qint64 nowMs)

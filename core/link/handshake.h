@@ -48,12 +48,21 @@ public:
     //! A CONFIG lost its reply: resent while `connecting` and attempts remain, else false.
     bool resendConfig(const InFlightFrame &frame, bool connecting);
 
+    //! The handshake's CONFIG was refused STOPPED: the STOP button on the robot is pressed
+    //! (its CLEAR was refused too). It waits until STATUS says the button is released.
+    void hold() { m_held = true; }
+    bool held() const { return m_held; }
+    //! The button was released: STOP, CLEAR and every CONFIG again.
+    void retryAfterHold();
+
     //! Why the last HELLO was a Mismatch, or why waitForHello gave up.
     const QString &message() const { return m_message; }
 
 private:
     void sendConfig(int joint, int attempt);
     void sendAllConfigs();
+    //! A known state whatever the board was doing: hold, flush, IDLE; then the calibration.
+    void sendHandshake();
 
     FrameChannel &m_channel;
     RobotModel m_model;
@@ -62,6 +71,7 @@ private:
     qint64 m_openedMs = 0;        //!< [ms]
     int m_helloRequests = 0;
     bool m_helloSeen = false;
+    bool m_held = false;          //!< waiting for the robot's STOP button to be released
     std::uint8_t m_configAckedMask = 0;
     bool m_configPending = false; //!< the model changed since the firmware's last CONFIG
     bool m_reconfiguring = false; //!< the CONFIGs in flight are a model change, not a connection

@@ -85,6 +85,10 @@ void RobotLink::onAnswered(const InFlightFrame &frame, const Reply &reply)
     case proto::MsgType::Config:
         if (reply.error == proto::Code::Ok || !m_transport)
             return;
+        if (reply.error == proto::Code::Stopped && m_state == LinkState::Connecting) {
+            m_handshake.hold();
+            return;
+        }
         fail(LinkErrorKind::ConfigRejected,
              QStringLiteral("the firmware on %1 rejected the configuration of joint %2: %3")
                  .arg(info().displayName)
@@ -96,7 +100,8 @@ void RobotLink::onAnswered(const InFlightFrame &frame, const Reply &reply)
         break;
     }
     const auto goal = goalOf(frame.type);
-    if (!goal || reply.error == proto::Code::Ok || reply.firmware == *goal)
+    // CLEAR refused while the STOP button on the robot is pressed: STATUS reports the button.
+    if (!goal || reply.error == proto::Code::Ok || reply.error == proto::Code::StopButton || reply.firmware == *goal)
         return;
     if (frame.type == proto::MsgType::Start)
         m_streamer.abort();
@@ -151,6 +156,8 @@ void RobotLink::onStatus(const proto::Frame &frame)
     if (!status.unpack(frame.body, frame.bodyLength))
         return;
     applyStatus(status, m_telemetry);
+    if (m_handshake.held() && !m_telemetry.stopButton && m_state == LinkState::Connecting)
+        m_handshake.retryAfterHold();
     m_channel.window().setFreeSetpoints(status.freeSetpoints);
     followFirmwareState(status.state, status.fault);
     if (const auto played = m_streamer.track(status, info().servoPeriodMs / 1000.0)) {

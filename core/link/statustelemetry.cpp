@@ -13,6 +13,7 @@ void applyStatus(const proto::Status &status, Telemetry &t)
     t.starved = status.flags & proto::kFlagStarved;
     t.servosPowered = status.flags & proto::kFlagServosPowered;
     t.stopLatched = status.flags & proto::kFlagStopLatched;
+    t.stopButton = status.flags & proto::kFlagStopButton;
     for (int j = 0; j < kJointCount; ++j)
         t.commandedDeg[j] = fromCdeg(status.commandedCdeg[j]);
     t.bufferFill = status.bufferFill;

@@ -150,7 +150,8 @@ int main(int argc, char **argv)
         return 1;
     // INT4/INT5 share pins 2/3 with servo outputs; simavr re-polls a low pin every few
     // cycles for the (unused, disabled) level-triggered interrupts, which slows the
-    // emulation below real time. The firmware never enables external interrupts.
+    // emulation below real time. The firmware uses none (the STOP button's INT2 is
+    // edge-triggered; this harness leaves its pin, D19, low: the button closed).
     for (uint8_t extint = 0; extint < kExternalInterrupts; ++extint)
         avr_extint_set_strict_lvl_trig(avr, extint, 0);
 

@@ -243,7 +243,6 @@ void HilSession::wait(int wallMs)
 
 double HilSession::lastByteUs() const
 {
-    constexpr double kUartByteUs = 10.0 / 117647.0 * 1e6; // 8N1 at the firmware's 117647 baud
     return m_rx.isEmpty() ? -1.0 : m_rx.last().tUs + double(m_rx.last().bytes) * kUartByteUs;
 }
 
@@ -264,6 +263,19 @@ double HilSession::rxTimeUs(qint64 index)
         },
         kWaitMs);
     return reported ? tUs : -1.0;
+}
+
+double HilSession::earliestArrivalUs(qint64 index)
+{
+    if (rxTimeUs(index) < 0.0)
+        return -1.0;
+    qint64 first = 0;
+    for (const RxChunk &chunk : m_rx) {
+        if (index < first + chunk.bytes)
+            return chunk.tUs + double(index - first) * kUartByteUs;
+        first += chunk.bytes;
+    }
+    return -1.0;
 }
 
 double HilSession::pulseAt(int joint, double tUs) const

@@ -67,6 +67,9 @@ public:
     void setHarnessArguments(const QStringList &arguments) { m_harnessArguments = arguments; }
     //! Before start(): has the harness log every single pulse (pulses()).
     void logEveryPulse() { m_logPulses = true; }
+    //! Bytes per second of the emulated UART: UBRR 16 with U2X gives 117647 baud, 10 bits
+    //! per byte; one byte takes kUartByteUs [us].
+    static constexpr double kUartByteUs = 10.0 * 1e6 / 117647.0;
 
     //! Starts the harness, opens the port and does the HELLO handshake; on failure
     //! returns false with the reason in `why`.
@@ -122,6 +125,10 @@ public:
     //! Emulated time at which host byte `index` (0-based) entered the UART [us]; waits
     //! for the harness's report; -1 after kWaitMs.
     double rxTimeUs(qint64 index);
+    //! Earliest emulated time at which host byte `index` can have reached the MCU [us]:
+    //! its chunk entered the UART at rxTimeUs and the bytes before it in the chunk go
+    //! first, one kUartByteUs each. -1 after kWaitMs.
+    double earliestArrivalUs(qint64 index);
     //! Latest emulated time reported by the harness [us].
     double nowUs() const { return m_nowUs; }
     //! Waits for `wallMs` of real time, processing events.

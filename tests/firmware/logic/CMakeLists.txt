@@ -6,3 +6,5 @@ spoonbot_add_qtest(NAME tst_logicmodules SOURCES tst_logicmodules.cpp fakeplatfo
                    LIBS spoonbot_firmware_logic PROPERTY)
 spoonbot_add_qtest(NAME tst_controllerprotocol SOURCES tst_controllerprotocol.cpp controllerfixture.h fakeplatform.h
                    LIBS spoonbot_firmware_logic)
+spoonbot_add_qtest(NAME tst_controllerhold SOURCES tst_controllerhold.cpp controllerfixture.h fakeplatform.h
+                   LIBS spoonbot_firmware_logic)
