@@ -8,6 +8,7 @@ set(spoonbot_ui_shell_sources
     stopbar.cpp stopbar.h
     stopguard.cpp stopguard.h
     caregiver/caregiverscreen.cpp caregiver/caregiverscreen.h
+    caregiver/mealpanel.cpp caregiver/mealpanel.h
     caregiver/switchinput.cpp caregiver/switchinput.h
     teach/jogpanel.cpp teach/jogpanel.h
     teach/profilebar.cpp teach/profilebar.h

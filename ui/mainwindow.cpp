@@ -45,7 +45,7 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
     setWindowTitle(tr("spoonbot"));
     const RobotModel &model = context.config().model();
     m_stopBar = new StopBar(this);
-    m_caregiver = new CaregiverScreen(context.session(), this);
+    m_caregiver = new CaregiverScreen(context.session(), context.meals(), this);
     m_teach = new TeachScreen(context, this);
     m_engineering = new EngineeringScreen(model, this);
     m_armView = new ArmView3D(model, this);
@@ -72,8 +72,8 @@ MainWindow::MainWindow(session::AppContext &context, QWidget *parent)
 
     session::FeedingSession &s = context.session();
     m_escape = new EscapeStop(this);
-    connect(m_escape, &EscapeStop::stopRequested, &s, &session::FeedingSession::stop);
-    connect(m_stopBar, &StopBar::stopClicked, &s, &session::FeedingSession::stop);
+    connect(m_escape, &EscapeStop::stopRequested, &s, [&s] { s.stop(session::StopSource::EscKey); });
+    connect(m_stopBar, &StopBar::stopClicked, &s, [&s] { s.stop(session::StopSource::StopButton); });
     connect(m_stopBar, &StopBar::clearClicked, &s, &session::FeedingSession::clearStop);
     connect(&s, &session::FeedingSession::stateChanged, this, &MainWindow::showState);
     connect(&s, &session::FeedingSession::phaseChanged, this, &MainWindow::showState);

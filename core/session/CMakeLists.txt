@@ -1,10 +1,17 @@
 # The application's session logic: the current user's profiles on disk and one feeding
-# session on the robot link. Qt Core, no widgets.
+# session on the robot link, and the log of its meals. Qt Core, no widgets.
 add_library(spoonbot_session STATIC
     appcontext.cpp appcontext.h
     caregiverphase.cpp caregiverphase.h
     feedingsession.cpp feedingsession.h feedingsessionmoves.cpp
+    mealcsv.cpp mealcsv.h
+    mealjson.cpp mealjson.h
+    meallogfile.cpp meallogfile.h
+    meallogwriter.cpp meallogwriter.h
+    mealrecord.cpp mealrecord.h
+    mealtracker.cpp mealtracker.h
     motion.cpp motion.h
+    stopsource.cpp stopsource.h
     profilejson.cpp profilejson.h
     profilestore.cpp profilestore.h
     teachmath.cpp teachmath.h

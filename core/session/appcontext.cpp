@@ -9,6 +9,7 @@ AppContext::AppContext(link::TransportFactory factory, QString profileDirectory,
     , m_link(factory ? std::move(factory) : sim::defaultTransportFactory(m_config.source()))
     , m_profiles(std::move(profileDirectory))
     , m_session(m_link, m_config.model())
+    , m_meals(m_session, m_link, m_profiles.directory() + QStringLiteral("/meals"))
     , m_recorder(m_link)
 {
     connect(&m_config, &RobotConfigStore::modelChanged, this, [this] {

@@ -1,12 +1,13 @@
 #pragma once
 // Everything the application's screens share, owned in one place: the robot configuration,
-// the robot link, the user profiles and the feeding session. main() builds one on the real
+// the robot link, the user profiles, the feeding session and its meal log. main() builds one on the real
 // ports and the simulated robot; tests build one on a stepped simulator.
 
 #include "link/robotlink.h"
 #include "link/transport.h"
 #include "robot/robotconfigstore.h"
 #include "session/feedingsession.h"
+#include "session/mealtracker.h"
 #include "session/profilestore.h"
 #include "session/telemetryrecorder.h"
 
@@ -20,7 +21,7 @@ class AppContext : public QObject
 
 public:
     //! `factory` empty = serial ports and a real-time simulated robot; `profileDirectory`
-    //! empty = the default under AppDataLocation.
+    //! empty = the default under AppDataLocation; the meal logs go to its "meals" folder.
     explicit AppContext(link::TransportFactory factory = {}, QString profileDirectory = {},
                         QObject *parent = nullptr);
 
@@ -28,6 +29,7 @@ public:
     link::RobotLink &link() { return m_link; }
     ProfileStore &profiles() { return m_profiles; }
     FeedingSession &session() { return m_session; }
+    MealTracker &meals() { return m_meals; }
     //! Records the telemetry of plans run from the engineering screen.
     TelemetryRecorder &recorder() { return m_recorder; }
 
@@ -39,6 +41,7 @@ private:
     link::RobotLink m_link;
     ProfileStore m_profiles;
     FeedingSession m_session;
+    MealTracker m_meals;
     TelemetryRecorder m_recorder;
 };
 

@@ -112,7 +112,10 @@ VoidResult FeedingSession::feed(int bowl)
     if (!cycle)
         return cycle.error();
     m_cycleBowl = bowl;
-    return runCycle(*cycle);
+    if (VoidResult s = runCycle(*cycle); !s)
+        return s;
+    emit biteStarted(bowl);
+    return Done{};
 }
 
 VoidResult FeedingSession::runCycle(const FeedingPlan &cycle)
@@ -207,10 +210,13 @@ void FeedingSession::latchStop()
     m_heldDeg.reset();
 }
 
-void FeedingSession::stop()
+void FeedingSession::stop(StopSource source)
 {
+    const bool wasLatched = m_stopLatched;
     latchStop();
     m_link.stop();
+    if (!wasLatched)
+        emit stoppedBy(source);
     updateState();
 }
 
@@ -280,7 +286,10 @@ void FeedingSession::endCycle()
 void FeedingSession::onStopped()
 {
     // A STOP from anywhere (this session, the firmware) latches here too.
+    const bool wasLatched = m_stopLatched;
     latchStop();
+    if (!wasLatched)
+        emit stoppedBy(StopSource::Firmware);
     updateState();
 }
 

@@ -12,6 +12,7 @@
 #include "robot/robotmodel.h"
 #include "session/caregiverphase.h"
 #include "session/motion.h"
+#include "session/stopsource.h"
 #include "session/userprofile.h"
 
 #include <QObject>
@@ -68,8 +69,9 @@ public:
     void done();
     void pause();
     void resume();
-    //! Stops at once and latches, whatever the link's state, until clearStop().
-    void stop();
+    //! Stops at once and latches, whatever the link's state, until clearStop(); `source`
+    //! says who stopped (stoppedBy() reports it).
+    void stop(spoonbot::session::StopSource source = StopSource::Program);
     void clearStop();
     //! True after a STOP left a cycle on its way (bowl, transit, mouth) until the spoon is
     //! home again; meanwhile Feed is refused and these two are offered.
@@ -106,6 +108,10 @@ signals:
     void progressChanged(double fraction);
     //! feed() started a cycle: cyclePlan() is the motion up to the mouth (and back with a dwell).
     void cycleStarted();
+    //! feed() started the bite to `bowl` (0-based); cycleStarted() came just before.
+    void biteStarted(int bowl);
+    //! STOP latched, by `source` (the firmware's own stops too); once per latch.
+    void stoppedBy(spoonbot::session::StopSource source);
     //! The arm is back home after a whole cycle.
     void cycleFinished();
     //! A teach move reached its target (none queued after it).

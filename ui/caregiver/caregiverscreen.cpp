@@ -31,8 +31,8 @@ constexpr Sizes kLarge{96, 150, 40, 28, 64, 2.0, 4.0, 1.6, 1.4, 1.8, 1.3};
 //! Fits 800 x 480 under the STOP bar; everything touched stays at least 44 px high.
 constexpr Sizes kCompact{52, 80, 28, 12, 80, 1.4, 2.4, 1.2, 1.1, 1.4, 1.0};
 constexpr int kTouchHeightPx = 44;
-//! Width of an option combo in the compact row [px]: about 12 characters of the choice.
-constexpr int kCompactComboWidthPx = 150;
+//! Width of an option combo in the compact row [px]: about 11 characters of the choice.
+constexpr int kCompactComboWidthPx = 130;
 //! Dwell choices at the mouth [s]; 0 = wait for Done.
 constexpr std::array<double, 4> kDwellChoicesS{0.0, 2.0, 4.0, 6.0};
 
@@ -48,7 +48,7 @@ QFont scaled(QFont font, double factor, bool bold = false)
 
 } // namespace
 
-CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *parent)
+CaregiverScreen::CaregiverScreen(session::FeedingSession &session, session::MealTracker &meals, QWidget *parent)
     : QWidget(parent)
     , m_session(session)
 {
@@ -106,7 +106,11 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     m_pause->setAccessibleName(tr("Pause or continue"));
     connect(m_pause, &QPushButton::clicked, this, &CaregiverScreen::togglePause);
 
-    m_layout = new QVBoxLayout(this);
+    m_meal = new MealPanel(meals, this);
+    auto *columns = new QHBoxLayout(this);
+    m_layout = new QVBoxLayout;
+    columns->addLayout(m_layout, 3);
+    columns->addWidget(m_meal, 1);
     m_layout->addLayout(bowlRow);
     m_layout->addLayout(m_feedRow);
     m_layout->addWidget(m_reason);
@@ -218,6 +222,7 @@ void CaregiverScreen::applySizes()
     m_progress->setMinimumHeight(z.progressPx);
     m_pause->setMinimumHeight(z.pausePx);
     m_pause->setFont(scaled(font(), z.pauseFont, true));
+    m_meal->setCompact(m_compact);
 
     // Compact: Pause beside Feed and Done, the options side by side without a title.
     m_layout->removeWidget(m_pause);

@@ -5,7 +5,9 @@
 // Space / Enter (and the switches) always mean the visible primary action — Feed, Done,
 // Continue or Take the spoon back — whatever widget has the focus, and the focus moves to it
 // at every change. After a stop on the way, Take the spoon back and Go home replace Feed.
+// The Meal panel stands at the right.
 
+#include "caregiver/mealpanel.h"
 #include "caregiver/switchinput.h"
 #include "session/feedingsession.h"
 
@@ -30,7 +32,7 @@ class CaregiverScreen : public QWidget
     Q_OBJECT
 
 public:
-    explicit CaregiverScreen(session::FeedingSession &session, QWidget *parent = nullptr);
+    CaregiverScreen(session::FeedingSession &session, session::MealTracker &meals, QWidget *parent = nullptr);
 
     //! Chooses 0-based `bowl`; its button shows checked.
     void selectBowl(int bowl);
@@ -48,6 +50,7 @@ public:
     //! description says "now", "done" or "to come".
     QLabel *stepLabel(int index) const { return m_steps[static_cast<std::size_t>(index)]; }
     SwitchInput &switchInput() { return m_switch; }
+    MealPanel *mealPanel() const { return m_meal; }
     //! The compact layout for short screens: smaller buttons and fonts, Pause beside Feed,
     //! the options in one row.
     void setCompact(bool compact);
@@ -98,6 +101,7 @@ private:
     bool m_compact = false;
     QHBoxLayout *m_feedRow = nullptr;
     QVBoxLayout *m_layout = nullptr;
+    MealPanel *m_meal = nullptr;
     QGroupBox *m_options = nullptr;
     QGridLayout *m_optionsGrid = nullptr;
     std::array<QLabel *, 3> m_optionLabels{};
