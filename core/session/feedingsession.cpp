@@ -1,6 +1,7 @@
 #include "session/feedingsession.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace spoonbot::session {
 
@@ -114,6 +115,8 @@ VoidResult FeedingSession::feed(int bowl)
     m_cycleBowl = bowl;
     if (VoidResult s = runCycle(*cycle); !s)
         return s;
+    if (std::exchange(m_resting, false))
+        emit restingChanged(false);
     emit biteStarted(bowl);
     return Done{};
 }
@@ -258,7 +261,7 @@ void FeedingSession::onFinished()
         updateState();
     } else if (finished == Activity::Feeding || finished == Activity::Returning) {
         endCycle();
-    } else if (finished == Activity::Plan) {
+    } else if (finished == Activity::Plan || finished == Activity::Resting) {
         updateState();
     } else if (finished == Activity::Teaching) {
         updateState();

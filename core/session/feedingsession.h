@@ -81,6 +81,10 @@ public:
     VoidResult takeSpoonBack();
     //! Slowly straight home from where it stopped.
     VoidResult goHome();
+    //! Rest during the meal: parks the arm gently at the profile's rest pose (else home),
+    //! away from the face. resting() holds until the next Feed, which resumes the meal.
+    VoidResult rest();
+    bool resting() const { return m_resting; }
     //! Moves gently (kTeachSpeedFraction of the limits) to `targetDeg`. While a teach move
     //! runs, the newest target is queued and follows it.
     VoidResult moveTo(const JointVector &targetDeg);
@@ -116,11 +120,13 @@ signals:
     void cycleFinished();
     //! A teach move reached its target (none queued after it).
     void moveFinished();
+    //! rest() began a rest (true), or Feed ended it (false).
+    void restingChanged(bool resting);
 
 private:
     //! Latches STOP and forgets every motion in progress or queued (no signal).
     void latchStop();
-    enum class Activity { None, Feeding, Returning, Teaching, Plan };
+    enum class Activity { None, Feeding, Returning, Teaching, Plan, Resting };
 
     Result<Trajectory> gentleMove(const JointVector &fromDeg, const JointVector &toDeg) const;
     //! Runs a cycle-like plan (feed or a way back): progress, phases, cycleStarted().
@@ -143,6 +149,7 @@ private:
     Activity m_activity = Activity::None;
     bool m_stopLatched = false;
     bool m_waitingForDone = false;
+    bool m_resting = false;
     CaregiverPhase m_phase = CaregiverPhase::None;
     double m_progress = 0.0;
     QString m_faultReason;

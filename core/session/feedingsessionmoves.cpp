@@ -7,6 +7,7 @@
 #include "trajectory/planner.h"
 
 #include <string>
+#include <utility>
 
 namespace spoonbot::session {
 
@@ -47,6 +48,25 @@ VoidResult FeedingSession::moveTo(const JointVector &targetDeg)
     if (!move)
         return move.error();
     return run(toExecutablePlan(*move), Activity::Teaching);
+}
+
+VoidResult FeedingSession::rest()
+{
+    if (m_state != SessionState::Ready || m_stoppedAt) // busy, or the spoon is not home yet
+        return Error{ErrorCode::Infeasible, feedBlockedReason(m_cycleBowl).toStdString()};
+    if (!m_profile || !(m_profile->restDeg || m_profile->homeDeg))
+        return Error{ErrorCode::Infeasible, tr("Teach home (or a rest pose) first.").toStdString()};
+    const JointVector restDeg = m_profile->restDeg.value_or(*m_profile->homeDeg);
+    if ((holdingDeg() - restDeg).cwiseAbs().maxCoeff() > kAtPoseToleranceDeg) {
+        Result<Trajectory> move = gentleMove(holdingDeg(), restDeg);
+        if (!move)
+            return move.error();
+        if (VoidResult s = run(toExecutablePlan(*move), Activity::Resting); !s)
+            return s;
+    }
+    if (!std::exchange(m_resting, true))
+        emit restingChanged(true);
+    return Done{};
 }
 
 Result<std::shared_ptr<const Motion>> FeedingSession::runPlan(const ExecutablePlan &plan)

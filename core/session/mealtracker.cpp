@@ -52,6 +52,13 @@ MealTracker::MealTracker(FeedingSession &session, link::RobotLink &link, QString
         if (m_bite)
             closeBite(true);
     });
+    connect(&session, &FeedingSession::restingChanged, this, [this](bool resting) {
+        if (!resting || !m_meal)
+            return;
+        ++m_meal->rests;
+        m_writer.append(logPath(m_profile), restLine(m_meal->startMs, this->nowMs()));
+        emit mealChanged();
+    });
     connect(&link, &link::RobotLink::telemetry, this, &MealTracker::onTelemetry);
     connect(&m_writer, &MealLogWriter::failed, this, [this](const QString &reason) {
         emit loggingFailed(tr("The meal log is off (%1). Feeding works as before; this meal is not saved "

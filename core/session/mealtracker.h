@@ -1,6 +1,6 @@
 #pragma once
 // The meal log: watches the feeding session (it never starts a motion) and records each
-// Feed as a bite of the current user's meal — its steps' times, pauses, the stop that ended
+// Feed as a bite of the current user's meal, and its rests — its steps' times, pauses, the stop that ended
 // it and who pressed it, the IMU's largest tilt on the way to the mouth. A meal starts with
 // the first Feed and ends with endMeal() or kMealIdleEndMs without a Feed. Each finished
 // bite is appended at once to <directory>/<profile>.jsonl by a writer thread; a failed

@@ -61,6 +61,17 @@ Result<UserProfile> parseUserProfile(const QByteArray &json, const QString &fall
             out.above.jointsDeg = *q;
         }
     }
+    if (const QJsonValue rest = meta.value(QStringLiteral("rest_deg")); !rest.isUndefined()) {
+        const QJsonArray angles = rest.toArray();
+        if (angles.size() != kJointCount) {
+            return Error{ErrorCode::ConfigInvalid, "profile.rest_deg must hold " + std::to_string(kJointCount)
+                                                       + " joint angles [deg]; it holds " + std::to_string(angles.size())};
+        }
+        JointVector q;
+        for (int j = 0; j < kJointCount; ++j)
+            q[j] = angles[j].toDouble();
+        profile.restDeg = q;
+    }
     profile.parameters = file->parameters;
     return profile;
 }
@@ -86,8 +97,14 @@ QByteArray userProfileToJson(const UserProfile &profile)
         taught.append(QStringLiteral("mouth"));
 
     QJsonObject root = QJsonDocument::fromJson(posesFileToJson(file)).object();
-    root.insert(QStringLiteral("profile"),
-                QJsonObject{{QStringLiteral("name"), profile.name}, {QStringLiteral("taught"), taught}});
+    QJsonObject meta{{QStringLiteral("name"), profile.name}, {QStringLiteral("taught"), taught}};
+    if (profile.restDeg) {
+        QJsonArray rest;
+        for (int j = 0; j < kJointCount; ++j)
+            rest.append((*profile.restDeg)[j]);
+        meta.insert(QStringLiteral("rest_deg"), rest);
+    }
+    root.insert(QStringLiteral("profile"), meta);
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

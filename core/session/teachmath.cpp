@@ -63,6 +63,10 @@ VoidResult validateProfile(const RobotModel &model, const UserProfile &profile)
         if (VoidResult s = withinLimits(model, *profile.mouthDeg, "mouth"); !s)
             return s;
     }
+    if (profile.restDeg) {
+        if (VoidResult s = withinLimits(model, *profile.restDeg, "rest"); !s)
+            return s;
+    }
     for (int b = 0; b < kBowlCount; ++b) {
         if (!profile.bowlTaught(b))
             continue;

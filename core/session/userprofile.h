@@ -23,6 +23,8 @@ struct UserProfile
     //! Taught when its above.jointsDeg is set (a profile keeps joint angles, never tip poses).
     std::array<BowlPose, kBowlCount> bowls{};
     std::optional<JointVector> mouthDeg; //!< [deg] empty = not taught
+    //! [deg] where Rest parks the arm, away from the face; empty = at home.
+    std::optional<JointVector> restDeg;
     //! Speed preset, dwell (0 = wait for Done) and the rest; `bowl` is ignored (Feed chooses).
     CycleParameters parameters = defaultParameters();
 

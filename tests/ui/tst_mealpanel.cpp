@@ -1,6 +1,7 @@
 // The Meal panel of the Feed screen, driven through the real window on the simulated robot:
 // it counts bites, bowls and stops as the caregiver feeds, End meal moves the meal to the
-// past meals, and the CSV it exports holds one row per bite as the log recorded it.
+// past meals, and the CSV it exports holds one row per bite as the log recorded it. Rest
+// shows one big Continue meal that feeds again.
 
 #include "caregiver/caregiverscreen.h"
 #include "caregiver/mealpanel.h"
@@ -101,6 +102,41 @@ private slots:
         QCOMPARE(stopped[15], QByteArray("stop_button"));
         QCOMPARE(rows[1].split(',')[5], QByteArray("yes"));
         QVERIFY(panel->statusLabel()->text().endsWith(QStringLiteral("meals.csv (meals: 1)")));
+    }
+
+    void restShowsContinueMealWhichFeeds()
+    {
+        test::ExampleBench bench;
+        QVERIFY(bench.installed);
+        bench.context.meals().setClock([&] { return kEpochMs + qint64(bench.robot->nowMs()); });
+        QVERIFY(bench.showWindow());
+        QVERIFY(bench.connect());
+        CaregiverScreen *screen = bench.window->caregiver();
+        session::FeedingSession &session = bench.context.session();
+        QSignalSpy finished(&session, &session::FeedingSession::cycleFinished);
+        QTest::mouseClick(screen->feedButton(), Qt::LeftButton); // the example dwells 2 s
+        QVERIFY(bench.runUntil([&] { return finished.count() == 1; }, test::kCycleBudgetMs));
+        QVERIFY(screen->restButton()->isVisible());
+        QVERIFY(!screen->continueMealButton()->isVisible());
+
+        QTest::mouseClick(screen->restButton(), Qt::LeftButton);
+        QVERIFY(session.resting());
+        QVERIFY(bench.runUntil([&] { return session.state() == SessionState::Ready; }, test::kCycleBudgetMs));
+        QVERIFY(!screen->feedButton()->isVisible());
+        QVERIFY(!screen->restButton()->isVisible());
+        QVERIFY(screen->continueMealButton()->isVisible());
+        QCOMPARE(screen->primaryAction(), screen->continueMealButton());
+        QCOMPARE(QApplication::focusWidget(), screen->continueMealButton());
+        QCOMPARE(screen->reasonLabel()->text(), QStringLiteral("Resting. Press Continue meal when the person is ready."));
+        QVERIFY(screen->mealPanel()->summaryLabel()->text().endsWith(QStringLiteral("Stops: 0 · Rests: 1")));
+
+        QTest::keyClick(QApplication::focusWidget(), Qt::Key_Space);
+        QCOMPARE(session.state(), SessionState::Moving);
+        QVERIFY(!session.resting());
+        QVERIFY(screen->feedButton()->isVisible());
+        QVERIFY(!screen->continueMealButton()->isVisible());
+        QVERIFY(bench.runUntil([&] { return finished.count() == 2; }, test::kCycleBudgetMs));
+        QCOMPARE(bench.context.meals().currentMeal()->bites.size(), std::size_t(2)); // one meal
     }
 };
 

@@ -71,6 +71,16 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, session::Meal
     m_feed->setToolTip(tr("Space or Enter"));
     m_feed->setStyleSheet(QStringLiteral("QPushButton:enabled { background: #2e7d32; color: white; }"));
     connect(m_feed, &QPushButton::clicked, this, &CaregiverScreen::feed);
+    // While the arm rests, one big Continue meal stands where Feed was; it feeds the bowl.
+    m_continue = new QPushButton(tr("Continue meal"), this);
+    m_continue->setAccessibleName(tr("Continue meal"));
+    m_continue->setToolTip(tr("Feed again from the rest (Space or Enter)"));
+    m_continue->setStyleSheet(m_feed->styleSheet());
+    connect(m_continue, &QPushButton::clicked, this, &CaregiverScreen::feed);
+    m_rest = new QPushButton(tr("Rest"), this);
+    m_rest->setAccessibleName(tr("Rest: park the arm away from the face"));
+    connect(m_rest, &QPushButton::clicked, this,
+            [this] { showOutcome(m_session.rest(), tr("The arm cannot rest now. %1")); });
 
     m_done = new QPushButton(tr("Done"), this);
     m_done->setAccessibleName(tr("Done: take the spoon back"));
@@ -80,7 +90,9 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, session::Meal
 
     m_feedRow = new QHBoxLayout;
     m_feedRow->addWidget(m_feed, 2);
+    m_feedRow->addWidget(m_continue, 2);
     m_feedRow->addWidget(m_done, 1);
+    m_feedRow->addWidget(m_rest, 1);
     buildWayBack(m_feedRow);
 
     m_reason = new QLabel(this);
@@ -125,6 +137,7 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, session::Meal
     connect(&m_switch, &SwitchInput::chooseNext, this, [this] { step(+1); });
     connect(&m_switch, &SwitchInput::choosePrevious, this, [this] { step(-1); });
     connect(&m_session, &session::FeedingSession::stateChanged, this, &CaregiverScreen::refresh);
+    connect(&m_session, &session::FeedingSession::restingChanged, this, &CaregiverScreen::refresh);
     connect(&m_session, &session::FeedingSession::phaseChanged, this, &CaregiverScreen::showPhase);
     connect(&m_session, &session::FeedingSession::progressChanged, this,
             [this](double f) { m_progress->setValue(static_cast<int>(f * m_progress->maximum())); });
@@ -210,7 +223,7 @@ void CaregiverScreen::applySizes()
         bowl->setMinimumHeight(z.bowlPx);
         bowl->setFont(scaled(font(), z.bowlFont, true));
     }
-    for (QPushButton *big : {m_feed, m_done, m_takeBack, m_goHome}) {
+    for (QPushButton *big : {m_feed, m_continue, m_done, m_takeBack, m_goHome}) {
         big->setMinimumHeight(z.feedPx);
         big->setFont(scaled(font(), z.feedFont, true));
     }
@@ -222,6 +235,8 @@ void CaregiverScreen::applySizes()
     m_progress->setMinimumHeight(z.progressPx);
     m_pause->setMinimumHeight(z.pausePx);
     m_pause->setFont(scaled(font(), z.pauseFont, true));
+    m_rest->setMinimumHeight(z.feedPx);
+    m_rest->setFont(scaled(font(), z.pauseFont, true));
     m_meal->setCompact(m_compact);
 
     // Compact: Pause beside Feed and Done, the options side by side without a title.
@@ -290,6 +305,8 @@ QPushButton *CaregiverScreen::primaryAction() const
     case SessionState::Ready:
         if (m_session.needsWayBack())
             return m_takeBack;
+        if (m_session.resting())
+            return m_continue->isEnabled() ? m_continue : nullptr;
         return m_feed->isEnabled() ? m_feed : nullptr;
     default: return nullptr;
     }
@@ -364,6 +381,8 @@ void CaregiverScreen::refresh()
         m_reason->setText(tr("The spoon is at the mouth. Press Done when the person has eaten."));
     else if (!reason.isEmpty())
         m_reason->setText(reason);
+    else if (m_session.resting())
+        m_reason->setText(tr("Resting. Press Continue meal when the person is ready."));
     else
         m_reason->setText(tr("Ready. Press Feed for bowl %1.").arg(m_bowl + 1));
     for (int b = 0; b < session::kBowlCount; ++b) {
@@ -374,7 +393,12 @@ void CaregiverScreen::refresh()
     }
     m_done->setVisible(state == SessionState::WaitingForDone);
     const bool wayBack = state == SessionState::Ready && m_session.needsWayBack();
-    m_feed->setVisible(!wayBack);
+    const bool resting = m_session.resting() && !wayBack;
+    m_feed->setVisible(!wayBack && !resting);
+    m_continue->setVisible(resting);
+    m_continue->setEnabled(reason.isEmpty());
+    m_rest->setVisible(state == SessionState::Ready && !wayBack && !resting);
+    m_rest->setEnabled(profile && (profile->restDeg || profile->homeDeg));
     m_takeBack->setVisible(wayBack);
     m_goHome->setVisible(wayBack);
     m_pause->setEnabled(state == SessionState::Moving || state == SessionState::Paused);

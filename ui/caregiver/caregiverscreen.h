@@ -5,6 +5,7 @@
 // Space / Enter (and the switches) always mean the visible primary action — Feed, Done,
 // Continue or Take the spoon back — whatever widget has the focus, and the focus moves to it
 // at every change. After a stop on the way, Take the spoon back and Go home replace Feed.
+// Rest parks the arm away from the face; one big Continue meal then replaces Feed.
 // The Meal panel stands at the right.
 
 #include "caregiver/mealpanel.h"
@@ -40,8 +41,10 @@ public:
     QPushButton *feedButton() const { return m_feed; }
     QPushButton *doneButton() const { return m_done; }
     QPushButton *pauseButton() const { return m_pause; }
-    //! What Space, Enter and the switches press now: Feed, Done, Continue or Take the spoon
-    //! back; none while the arm moves or nothing can be done.
+    QPushButton *restButton() const { return m_rest; }
+    QPushButton *continueMealButton() const { return m_continue; }
+    //! What Space, Enter and the switches press now: Feed, Done, Continue, Continue meal or
+    //! Take the spoon back; none while the arm moves or nothing can be done.
     QPushButton *primaryAction() const;
     QPushButton *bowlButton(int bowl) const { return m_bowls[static_cast<std::size_t>(bowl)]; }
     QLabel *reasonLabel() const { return m_reason; }
@@ -87,6 +90,8 @@ private:
     std::array<QPushButton *, session::kBowlCount> m_bowls{};
     QButtonGroup *m_bowlGroup = nullptr;
     QPushButton *m_feed = nullptr;
+    QPushButton *m_continue = nullptr; //!< Continue meal, in Feed's place while resting
+    QPushButton *m_rest = nullptr;
     QPushButton *m_done = nullptr;
     QPushButton *m_pause = nullptr;
     QPushButton *m_takeBack = nullptr;

@@ -102,6 +102,8 @@ QWidget *TeachScreen::buildSaveBox()
     m_saveHome = button(tr("Save as Home"), tr("Save as home"), box);
     m_saveMouth = button(tr("Save as Mouth"), tr("Save as mouth"), box);
     m_saveBowl = button(tr("Save as Bowl"), tr("Save as bowl"), box);
+    m_saveRest = button(tr("Save as Rest"), tr("Save as rest"), box);
+    m_saveRest->setToolTip(tr("Where Rest parks the arm during a meal, away from the face (else at Home)"));
     m_bowl = new QSpinBox(box);
     m_bowl->setAccessibleName(tr("Bowl number"));
     m_bowl->setRange(1, session::kBowlCount);
@@ -125,9 +127,11 @@ QWidget *TeachScreen::buildSaveBox()
     grid->addWidget(m_dip, 1, 1);
     grid->addWidget(m_scoop, 1, 2);
     grid->addWidget(m_saveBowl, 0, 2);
+    grid->addWidget(m_saveRest, 2, 0);
     connect(m_saveHome, &QPushButton::clicked, this, [this] { savePose(Slot::Home); });
     connect(m_saveMouth, &QPushButton::clicked, this, [this] { savePose(Slot::Mouth); });
     connect(m_saveBowl, &QPushButton::clicked, this, [this] { savePose(Slot::Bowl); });
+    connect(m_saveRest, &QPushButton::clicked, this, [this] { savePose(Slot::Rest); });
     return box;
 }
 
@@ -150,6 +154,7 @@ QWidget *TeachScreen::buildMoveBox()
     for (int b = 0; b < session::kBowlCount; ++b)
         add(tr("Bowl %1").arg(b + 1), [b](const UserProfile &p) { return p.bowls[static_cast<std::size_t>(b)].above.jointsDeg; });
     add(tr("Mouth"), [](const UserProfile &p) { return p.mouthDeg; });
+    add(tr("Rest"), [](const UserProfile &p) { return p.restDeg; });
     return box;
 }
 
@@ -166,6 +171,7 @@ bool TeachScreen::savePose(Slot slot)
     switch (slot) {
     case Slot::Home: candidate.homeDeg = pose; what = tr("home"); break;
     case Slot::Mouth: candidate.mouthDeg = pose; what = tr("mouth"); break;
+    case Slot::Rest: candidate.restDeg = pose; what = tr("rest"); break;
     case Slot::Bowl: {
         BowlPose &bowl = candidate.bowls[static_cast<std::size_t>(m_bowl->value() - 1)];
         bowl.above.jointsDeg = pose;

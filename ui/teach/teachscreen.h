@@ -1,6 +1,6 @@
 #pragma once
 // Teaching: choose or manage the user profile, jog the arm (joints or spoon), save the pose
-// as Home, Bowl N (with dip depth and scoop length) or Mouth after validation, and move to
+// as Home, Bowl N (with dip depth and scoop length), Mouth or Rest after validation, and move to
 // any saved pose. A 3D view shows the live arm and the taught poses.
 
 #include "session/appcontext.h"
@@ -41,7 +41,7 @@ public:
     QSpinBox *bowlSpin() const { return m_bowl; }
     QDoubleSpinBox *dipSpin() const { return m_dip; }
 
-    enum class Slot { Home, Bowl, Mouth };
+    enum class Slot { Home, Bowl, Mouth, Rest };
     //! Validates the current jog pose as `slot` and saves the profile; false with a message if not.
     bool savePose(Slot slot);
 
@@ -64,6 +64,7 @@ private:
     QPushButton *m_saveHome = nullptr;
     QPushButton *m_saveBowl = nullptr;
     QPushButton *m_saveMouth = nullptr;
+    QPushButton *m_saveRest = nullptr;
     MessageLine *m_message = nullptr;
 };
 

@@ -1,5 +1,5 @@
 // MealTracker on the simulated robot, stepped on an emulated clock: a meal of ten bites
-// with pauses, an Esc stop and a firmware stop, checked in memory and in the log on disk;
+// with pauses, an Esc stop, a firmware stop and a rest, checked in memory and in the log on disk;
 // a restarted program goes on with the open meal; End meal and 30 min without Feed end it;
 // a full disk turns the log off and Feed goes on.
 
@@ -120,6 +120,10 @@ private slots:
             } else {
                 QVERIFY(m.feedWaitDone(bowl, atMouthMs(i)));
             }
+            if (i == 4) { // a rest after the fifth bite; the next Feed goes on with the meal
+                QVERIFY(m.session.rest().ok());
+                m.bench.run(5000);
+            }
         }
 
         QVERIFY(m.tracker.currentMeal().has_value());
@@ -130,6 +134,7 @@ private slots:
         QCOMPARE(meal.stops(), 2);
         QCOMPARE(meal.bitesOf(0), 5);
         QCOMPARE(meal.bitesOf(1), 5);
+        QCOMPARE(meal.rests, 1);
         QVERIFY(meal.minutes(m.now()) > 1.0);
         for (int i = 0; i < 10; ++i) {
             const BiteRecord &bite = meal.bites[std::size_t(i)];
@@ -169,6 +174,7 @@ private slots:
         QCOMPARE(onDisk.meals.size(), std::size_t(1));
         QCOMPARE(onDisk.meals[0].startMs, meal.startMs);
         QVERIFY(!onDisk.meals[0].endMs);
+        QCOMPARE(onDisk.meals[0].rests, 1);
         for (std::size_t i = 0; i < meal.bites.size(); ++i) {
             const BiteRecord &a = meal.bites[i];
             const BiteRecord &b = onDisk.meals[0].bites[i];

@@ -84,6 +84,22 @@ private slots:
         QCOMPARE((*file->poses.mouth.jointsDeg)[1], 30.0);
     }
 
+    void restPoseRoundTripsAndAWrongOneIsNamed()
+    {
+        UserProfile p = test::taughtProfile();
+        QVERIFY(!parseUserProfile(userProfileToJson(p), QString())->restDeg); // untaught: rest at home
+        p.restDeg = (JointVector() << 150.0, 100.0, -10.0, 0.0, -90.0).finished();
+        Result<UserProfile> back = parseUserProfile(userProfileToJson(p), QString());
+        QVERIFY(back.ok());
+        QCOMPARE(*back->restDeg, *p.restDeg);
+        QByteArray json = userProfileToJson(p);
+        json.replace("\"rest_deg\": [", "\"rest_deg\": [1, ");
+        const Result<UserProfile> wrong = parseUserProfile(json, QString());
+        QVERIFY(!wrong.ok());
+        QCOMPARE(wrong.error().code, ErrorCode::ConfigInvalid);
+        QCOMPARE(wrong.error().message, std::string("profile.rest_deg must hold 5 joint angles [deg]; it holds 6"));
+    }
+
     void untaughtPosesStayUntaught()
     {
         UserProfile p;
