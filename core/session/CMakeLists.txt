@@ -3,7 +3,7 @@
 add_library(spoonbot_session STATIC
     appcontext.cpp appcontext.h
     caregiverphase.cpp caregiverphase.h
-    feedingsession.cpp feedingsession.h feedingsessionmoves.cpp
+    feedingsession.cpp feedingsession.h feedingsessionmoves.cpp feedingsessionwait.cpp
     mealcsv.cpp mealcsv.h
     mealjson.cpp mealjson.h
     meallogfile.cpp meallogfile.h

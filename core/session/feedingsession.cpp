@@ -1,6 +1,7 @@
 #include "session/feedingsession.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 namespace spoonbot::session {
@@ -24,6 +25,7 @@ FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, Q
     connect(&m_link, &link::RobotLink::progress, this, &FeedingSession::onProgress);
     connect(&m_link, &link::RobotLink::finished, this, &FeedingSession::onFinished);
     connect(&m_link, &link::RobotLink::stopped, this, &FeedingSession::onStopped);
+    connect(&m_link, &link::RobotLink::telemetry, this, &FeedingSession::onWaitTelemetry);
     connect(&m_link, &link::RobotLink::errorOccurred, this,
             [this](const link::LinkError &error) {
                 m_faultReason = error.message;
@@ -36,6 +38,7 @@ FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, Q
             m_motion->end(Motion::Outcome::Failed, reason);
         m_activity = Activity::None;
         m_waitingForDone = false;
+        m_waitEndMs.reset();
         m_afterContinue.reset();
         m_heldDeg.reset();
         m_queuedTargetDeg.reset();
@@ -109,12 +112,17 @@ VoidResult FeedingSession::feed(int bowl)
     Result<CycleRequest> request = toCycleRequest(*m_profile, bowl);
     if (!request)
         return request.error();
-    Result<FeedingPlan> cycle = m_planner->plan(request->poses, request->parameters);
+    // A timed wait is the session's, not the plan's: Done can end it, extra time lengthen it.
+    CycleParameters parameters = request->parameters;
+    const double waitS = parameters.dwellS;
+    parameters.dwellS = 0.0;
+    Result<FeedingPlan> cycle = m_planner->plan(request->poses, parameters);
     if (!cycle)
         return cycle.error();
     m_cycleBowl = bowl;
     if (VoidResult s = runCycle(*cycle); !s)
         return s;
+    m_mouthWaitS = waitS;
     if (std::exchange(m_resting, false))
         emit restingChanged(false);
     emit biteStarted(bowl);
@@ -125,6 +133,7 @@ VoidResult FeedingSession::runCycle(const FeedingPlan &cycle)
 {
     if (m_state != SessionState::Ready)
         return Error{ErrorCode::Infeasible, feedBlockedReason(m_cycleBowl).toStdString()};
+    m_mouthWaitS = 0.0; // a planned cycle holds its own dwell
     JointPlan whole;
     const JointVector startDeg = holdingDeg();
     const JointVector homeDeg = cycle.plan.at(0.0).q;
@@ -177,10 +186,11 @@ VoidResult FeedingSession::wayBack(StopPlace place)
     return start(std::move(back).value(), std::nullopt, Activity::Returning);
 }
 
-void FeedingSession::done()
+void FeedingSession::retreat()
 {
     if (m_state != SessionState::WaitingForDone || !m_afterContinue)
         return;
+    m_waitEndMs.reset();
     const JointPlan retreat = *m_afterContinue;
     m_cycleOffsetS = m_cycleTotalS - retreat.durationS();
     m_waitingForDone = false;
@@ -208,6 +218,7 @@ void FeedingSession::latchStop()
     m_stopLatched = true;
     m_activity = Activity::None;
     m_waitingForDone = false;
+    m_waitEndMs.reset();
     m_afterContinue.reset();
     m_queuedTargetDeg.reset();
     m_heldDeg.reset();
@@ -257,6 +268,8 @@ void FeedingSession::onFinished()
     m_activity = Activity::None;
     if (finished == Activity::Feeding && m_afterContinue) {
         m_waitingForDone = true;
+        if (m_mouthWaitS > 0.0)
+            m_waitEndMs = m_link.lastTelemetry().uptimeMs + static_cast<std::uint32_t>(std::lround(m_mouthWaitS * 1000.0));
         setPhase(CaregiverPhase::Waiting);
         updateState();
     } else if (finished == Activity::Feeding || finished == Activity::Returning) {

@@ -1,7 +1,7 @@
 #pragma once
 // One feeding session on the robot link: plans a whole cycle from the current user's taught
 // poses and runs it, reports the caregiver's phase and progress, waits at the mouth for
-// Done when the dwell is 0, moves the arm gently for teaching, and latches STOP until the
+// Done, N s, or N s unless Done (with extra time; feedingsessionwait.cpp), moves the arm gently for teaching, and latches STOP until the
 // caregiver clears it. After a stop on the way, the spoon is brought back (takeSpoonBack,
 // goHome: planned by the cycle planner, run like Feed) before Feed is offered again.
 // Widget-free; the screens only call it and listen.
@@ -65,8 +65,15 @@ public:
     Result<std::shared_ptr<const Motion>> runPlan(const ExecutablePlan &plan);
     //! The handle of the newest motion started (any source); empty before the first.
     std::shared_ptr<const Motion> motion() const { return m_motion; }
-    //! At the mouth with dwell 0: retreat and return home.
+    //! At the mouth: retreat and return home. Ignored during a timed wait that Done may
+    //! not end (the profile's doneEndsWait).
     void done();
+    //! At the mouth, Done ends the wait now (always, except in a timed wait without Done).
+    bool doneAllowed() const;
+    //! A timed wait at the mouth runs: how long it still lasts [s]; empty otherwise.
+    std::optional<double> mouthWaitLeftS() const;
+    //! Adds `seconds` to the timed wait running at the mouth ("extra time"); false if none runs.
+    bool extendMouthWait(double seconds);
     void pause();
     void resume();
     //! Stops at once and latches, whatever the link's state, until clearStop(); `source`
@@ -120,6 +127,8 @@ signals:
     void cycleFinished();
     //! A teach move reached its target (none queued after it).
     void moveFinished();
+    //! Every STATUS during a timed wait at the mouth: the time still left [s].
+    void mouthWaitTicked(double leftS);
     //! rest() began a rest (true), or Feed ended it (false).
     void restingChanged(bool resting);
 
@@ -136,6 +145,10 @@ private:
     VoidResult run(const ExecutablePlan &plan, Activity activity);
     void onProgress(double executedS, double durationS, const QString &phase);
     void onFinished();
+    //! The timed wait at the mouth ends at the firmware's clock (feedingsessionwait.cpp).
+    void onWaitTelemetry(const link::Telemetry &telemetry);
+    //! Runs the retreat after the mouth.
+    void retreat();
     void onStopped();
     void endCycle();
     void setPhase(CaregiverPhase phase);
@@ -150,6 +163,8 @@ private:
     bool m_stopLatched = false;
     bool m_waitingForDone = false;
     bool m_resting = false;
+    double m_mouthWaitS = 0.0;             //!< [s] timed wait of the running feed; 0 = for Done
+    std::optional<std::uint32_t> m_waitEndMs; //!< [ms, firmware uptime] the timed wait ends
     CaregiverPhase m_phase = CaregiverPhase::None;
     double m_progress = 0.0;
     QString m_faultReason;

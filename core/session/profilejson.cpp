@@ -73,6 +73,7 @@ Result<UserProfile> parseUserProfile(const QByteArray &json, const QString &fall
         profile.restDeg = q;
     }
     profile.parameters = file->parameters;
+    profile.doneEndsWait = meta.value(QStringLiteral("done_ends_wait")).toBool(false);
     return profile;
 }
 
@@ -97,7 +98,8 @@ QByteArray userProfileToJson(const UserProfile &profile)
         taught.append(QStringLiteral("mouth"));
 
     QJsonObject root = QJsonDocument::fromJson(posesFileToJson(file)).object();
-    QJsonObject meta{{QStringLiteral("name"), profile.name}, {QStringLiteral("taught"), taught}};
+    QJsonObject meta{{QStringLiteral("name"), profile.name}, {QStringLiteral("taught"), taught},
+                     {QStringLiteral("done_ends_wait"), profile.doneEndsWait}};
     if (profile.restDeg) {
         QJsonArray rest;
         for (int j = 0; j < kJointCount; ++j)

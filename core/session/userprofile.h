@@ -27,6 +27,8 @@ struct UserProfile
     std::optional<JointVector> restDeg;
     //! Speed preset, dwell (0 = wait for Done) and the rest; `bowl` is ignored (Feed chooses).
     CycleParameters parameters = defaultParameters();
+    //! With a timed wait at the mouth (dwellS > 0): Done may end it early.
+    bool doneEndsWait = false;
 
     //! Gentle, and waiting at the mouth until the caregiver presses Done.
     static CycleParameters defaultParameters();

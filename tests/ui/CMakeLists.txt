@@ -15,9 +15,10 @@ spoonbot_add_qtest(NAME tst_primaryaction SOURCES tst_primaryaction.cpp guibench
 spoonbot_add_qtest(NAME tst_recovery SOURCES tst_recovery.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 # the whole meal: the meal panel
 spoonbot_add_qtest(NAME tst_mealpanel SOURCES tst_mealpanel.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
+spoonbot_add_qtest(NAME tst_mouthwait SOURCES tst_mouthwait.cpp guibench.h feedhelpers.h LIBS spoonbot::ui LABELS ui)
 # The suites that load resources/poses/example-poses.json (feedhelpers.h).
 foreach(suite IN ITEMS tst_mainwindow tst_screenwords tst_screensizes tst_stopanywhere tst_primaryaction tst_recovery
-                      tst_onegate tst_mealpanel)
+                      tst_onegate tst_mealpanel tst_mouthwait)
     target_compile_definitions(${suite} PRIVATE SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
 

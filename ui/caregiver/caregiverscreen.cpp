@@ -14,6 +14,9 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
+
 namespace spoonbot {
 
 using session::CaregiverPhase;
@@ -33,8 +36,16 @@ constexpr Sizes kCompact{52, 80, 28, 12, 80, 1.4, 2.4, 1.2, 1.1, 1.4, 1.0};
 constexpr int kTouchHeightPx = 44;
 //! Width of an option combo in the compact row [px]: about 11 characters of the choice.
 constexpr int kCompactComboWidthPx = 130;
-//! Dwell choices at the mouth [s]; 0 = wait for Done.
-constexpr std::array<double, 4> kDwellChoicesS{0.0, 2.0, 4.0, 6.0};
+//! A choice of how long the spoon waits at the mouth.
+struct MouthWait
+{
+    double s;        //!< [s] 0 = until Done
+    bool unlessDone; //!< Done ends a timed wait early
+};
+constexpr std::array<MouthWait, 7> kMouthWaits{{{0.0, false}, {2.0, false}, {4.0, false}, {6.0, false},
+                                                {4.0, true}, {6.0, true}, {10.0, true}}};
+//! What the extra time touch adds to a timed wait [s].
+constexpr double kExtraTimeS = 5.0;
 
 //! `bowl` wrapped into 0 .. kBowlCount - 1.
 int wrappedBowl(int bowl) { return (bowl % session::kBowlCount + session::kBowlCount) % session::kBowlCount; }
@@ -77,6 +88,14 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, session::Meal
     m_continue->setToolTip(tr("Feed again from the rest (Space or Enter)"));
     m_continue->setStyleSheet(m_feed->styleSheet());
     connect(m_continue, &QPushButton::clicked, this, &CaregiverScreen::feed);
+    m_extraTime = new QPushButton(tr("+%1 s").arg(kExtraTimeS), this);
+    m_extraTime->setAccessibleName(tr("Extra time at the mouth"));
+    m_extraTime->setToolTip(tr("%1 seconds more at the mouth").arg(kExtraTimeS));
+    connect(m_extraTime, &QPushButton::clicked, this, [this] { m_session.extendMouthWait(kExtraTimeS); });
+    connect(&m_session, &session::FeedingSession::mouthWaitTicked, this, [this] {
+        if (m_lastError.isEmpty())
+            m_reason->setText(atMouthText());
+    });
     m_rest = new QPushButton(tr("Rest"), this);
     m_rest->setAccessibleName(tr("Rest: park the arm away from the face"));
     connect(m_rest, &QPushButton::clicked, this,
@@ -92,6 +111,7 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, session::Meal
     m_feedRow->addWidget(m_feed, 2);
     m_feedRow->addWidget(m_continue, 2);
     m_feedRow->addWidget(m_done, 1);
+    m_feedRow->addWidget(m_extraTime, 1);
     m_feedRow->addWidget(m_rest, 1);
     buildWayBack(m_feedRow);
 
@@ -183,9 +203,11 @@ QWidget *CaregiverScreen::buildOptions()
     m_speed->addItem(tr("Fast"), int(SpeedPreset::Fast));
     m_dwell = new QComboBox(box);
     m_dwell->setAccessibleName(tr("At the mouth"));
-    m_dwell->addItem(tr("Wait until I press Done"), kDwellChoicesS[0]);
-    for (std::size_t i = 1; i < kDwellChoicesS.size(); ++i)
-        m_dwell->addItem(tr("Wait %1 seconds, then return").arg(kDwellChoicesS[i]), kDwellChoicesS[i]);
+    for (const MouthWait &w : kMouthWaits) {
+        m_dwell->addItem(w.s == 0.0       ? tr("Wait until I press Done")
+                         : w.unlessDone ? tr("Wait %1 seconds, or until I press Done").arg(w.s)
+                                        : tr("Wait %1 seconds, then return").arg(w.s));
+    }
     m_controls = new QComboBox(box);
     m_controls->setAccessibleName(tr("Controls"));
     m_controls->addItem(tr("Touch and keyboard (Space = Feed, arrows = bowl)"), int(SwitchMode::Keyboard));
@@ -223,7 +245,7 @@ void CaregiverScreen::applySizes()
         bowl->setMinimumHeight(z.bowlPx);
         bowl->setFont(scaled(font(), z.bowlFont, true));
     }
-    for (QPushButton *big : {m_feed, m_continue, m_done, m_takeBack, m_goHome}) {
+    for (QPushButton *big : {m_feed, m_continue, m_done, m_extraTime, m_takeBack, m_goHome}) {
         big->setMinimumHeight(z.feedPx);
         big->setFont(scaled(font(), z.feedFont, true));
     }
@@ -300,7 +322,7 @@ void CaregiverScreen::showOutcome(const VoidResult &status, const QString &faile
 QPushButton *CaregiverScreen::primaryAction() const
 {
     switch (m_session.state()) {
-    case SessionState::WaitingForDone: return m_done;
+    case SessionState::WaitingForDone: return m_session.doneAllowed() ? m_done : m_extraTime;
     case SessionState::Paused: return m_pause;
     case SessionState::Ready:
         if (m_session.needsWayBack())
@@ -347,7 +369,9 @@ void CaregiverScreen::editProfile()
         return;
     session::UserProfile profile = *m_session.profile();
     profile.parameters.preset = static_cast<SpeedPreset>(m_speed->currentData().toInt());
-    profile.parameters.dwellS = m_dwell->currentData().toDouble();
+    const MouthWait &wait = kMouthWaits[static_cast<std::size_t>(m_dwell->currentIndex())];
+    profile.parameters.dwellS = wait.s;
+    profile.doneEndsWait = wait.unlessDone;
     m_session.setProfile(profile);
     emit profileEdited(profile);
 }
@@ -378,7 +402,7 @@ void CaregiverScreen::refresh()
     if (!m_lastError.isEmpty())
         m_reason->setText(m_lastError);
     else if (state == SessionState::WaitingForDone)
-        m_reason->setText(tr("The spoon is at the mouth. Press Done when the person has eaten."));
+        m_reason->setText(atMouthText());
     else if (!reason.isEmpty())
         m_reason->setText(reason);
     else if (m_session.resting())
@@ -391,7 +415,8 @@ void CaregiverScreen::refresh()
         button->setToolTip(taught ? tr("Bowl %1").arg(b + 1) : tr("Bowl %1 is not taught yet").arg(b + 1));
         button->setText(taught ? tr("Bowl %1").arg(b + 1) : tr("Bowl %1\n(not taught)").arg(b + 1));
     }
-    m_done->setVisible(state == SessionState::WaitingForDone);
+    m_done->setVisible(state == SessionState::WaitingForDone && m_session.doneAllowed());
+    m_extraTime->setVisible(state == SessionState::WaitingForDone && m_session.mouthWaitLeftS());
     const bool wayBack = state == SessionState::Ready && m_session.needsWayBack();
     const bool resting = m_session.resting() && !wayBack;
     m_feed->setVisible(!wayBack && !resting);
@@ -406,13 +431,25 @@ void CaregiverScreen::refresh()
     m_switch.setScanning(state == SessionState::Ready);
     if (profile) {
         m_speed->setCurrentIndex(m_speed->findData(int(profile->parameters.preset)));
-        const int dwell = m_dwell->findData(profile->parameters.dwellS);
-        if (dwell >= 0)
-            m_dwell->setCurrentIndex(dwell);
+        const double s = profile->parameters.dwellS;
+        const auto wait = std::find_if(kMouthWaits.begin(), kMouthWaits.end(), [&](const MouthWait &w) {
+            return w.s == s && (w.unlessDone == profile->doneEndsWait || s == 0.0);
+        });
+        if (wait != kMouthWaits.end())
+            m_dwell->setCurrentIndex(static_cast<int>(wait - kMouthWaits.begin()));
     }
     m_speed->setEnabled(profile.has_value());
     m_dwell->setEnabled(profile.has_value());
     focusPrimary();
+}
+
+QString CaregiverScreen::atMouthText() const
+{
+    const std::optional<double> leftS = m_session.mouthWaitLeftS();
+    if (!leftS)
+        return tr("The spoon is at the mouth. Press Done when the person has eaten.");
+    const QString back = tr("The spoon is at the mouth; it goes back in %1 s.").arg(std::ceil(*leftS));
+    return m_session.doneAllowed() ? back + QLatin1Char(' ') + tr("Done sends it back now.") : back;
 }
 
 void CaregiverScreen::showPhase(CaregiverPhase phase)

@@ -5,7 +5,8 @@
 // Space / Enter (and the switches) always mean the visible primary action — Feed, Done,
 // Continue or Take the spoon back — whatever widget has the focus, and the focus moves to it
 // at every change. After a stop on the way, Take the spoon back and Go home replace Feed.
-// Rest parks the arm away from the face; one big Continue meal then replaces Feed.
+// Rest parks the arm away from the face; one big Continue meal then replaces Feed. At the
+// mouth a timed wait counts down and +5 s gives extra time without leaving the screen.
 // The Meal panel stands at the right.
 
 #include "caregiver/mealpanel.h"
@@ -43,8 +44,9 @@ public:
     QPushButton *pauseButton() const { return m_pause; }
     QPushButton *restButton() const { return m_rest; }
     QPushButton *continueMealButton() const { return m_continue; }
-    //! What Space, Enter and the switches press now: Feed, Done, Continue, Continue meal or
-    //! Take the spoon back; none while the arm moves or nothing can be done.
+    QPushButton *extraTimeButton() const { return m_extraTime; }
+    //! What Space, Enter and the switches press now: Feed, Done (+5 s in a wait without
+    //! Done), Continue, Continue meal or Take the spoon back; none while the arm moves or nothing can be done.
     QPushButton *primaryAction() const;
     QPushButton *bowlButton(int bowl) const { return m_bowls[static_cast<std::size_t>(bowl)]; }
     QLabel *reasonLabel() const { return m_reason; }
@@ -83,6 +85,8 @@ private:
     void editProfile();
     void refresh();
     void showPhase(session::CaregiverPhase phase);
+    //! What the reason line says at the mouth: how long the wait still lasts, if timed.
+    QString atMouthText() const;
 
     session::FeedingSession &m_session;
     SwitchInput m_switch;
@@ -92,6 +96,7 @@ private:
     QPushButton *m_feed = nullptr;
     QPushButton *m_continue = nullptr; //!< Continue meal, in Feed's place while resting
     QPushButton *m_rest = nullptr;
+    QPushButton *m_extraTime = nullptr; //!< +5 s during a timed wait at the mouth
     QPushButton *m_done = nullptr;
     QPushButton *m_pause = nullptr;
     QPushButton *m_takeBack = nullptr;
