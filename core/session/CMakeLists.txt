@@ -4,6 +4,7 @@ add_library(spoonbot_session STATIC
     appcontext.cpp appcontext.h
     caregiverphase.cpp caregiverphase.h
     feedingsession.cpp feedingsession.h feedingsessionmoves.cpp feedingsessionwait.cpp
+    holdjog.cpp holdjog.h
     mealcsv.cpp mealcsv.h
     mealjson.cpp mealjson.h
     meallogfile.cpp meallogfile.h

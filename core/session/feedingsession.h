@@ -95,6 +95,10 @@ public:
     //! Moves gently (kTeachSpeedFraction of the limits) to `targetDeg`. While a teach move
     //! runs, the newest target is queued and follows it.
     VoidResult moveTo(const JointVector &targetDeg);
+    //! A teach target waits behind the running teach move.
+    bool moveQueued() const { return m_queuedTargetDeg.has_value(); }
+    //! Forgets the queued teach target: the arm stops where the running move ends.
+    void dropQueuedMove() { m_queuedTargetDeg.reset(); }
 
     SessionState state() const { return m_state; }
     bool stopLatched() const { return m_stopLatched; }

@@ -1,6 +1,7 @@
 // The teach screen of the real main window on the stepped simulated robot: poses typed into
 // the joint spin boxes move the arm, the save buttons store them in the profile file, and a
-// fresh window on the same folder reads the profile back and can feed from it.
+// fresh window on the same folder reads the profile back and can feed from it. An arrow key
+// jogs one step when tapped and holds on while it repeats.
 
 #include "caregiver/caregiverscreen.h"
 #include "common/filesizelimit.h"
@@ -12,8 +13,10 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QKeyEvent>
 #include <QLabel>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTabWidget>
@@ -113,6 +116,48 @@ private slots:
         QTest::mouseClick(screen->bowlButton(1), Qt::LeftButton);
         QVERIFY(screen->feedButton()->isEnabled());
         QCOMPARE(screen->reasonLabel()->text(), QStringLiteral("Ready. Press Feed for bowl 2."));
+    }
+
+    // An arrow key: a tap is one chosen step; held (its auto-repeats), the spoon steps on
+    // until the release, or until the repeats stop without one (the deadman).
+    void arrowKeyStepsAndHoldsUntilRelease()
+    {
+        QTemporaryDir dir;
+        test::GuiBench bench(dir.path());
+        QVERIFY(bench.context.profiles().create(QStringLiteral("Dora")).ok());
+        QVERIFY(bench.showWindow());
+        QVERIFY(bench.connect());
+        bench.window->showScreen(bench.window->teach());
+        QVERIFY(jogTo(bench, *test::taughtProfile().mouthDeg));
+        JogPanel *jog = bench.window->teach()->jogPanel();
+        QPushButton *up = jog->spoonButton(session::JogDirection::Up);
+        QSignalSpy targets(jog, &JogPanel::targetChanged);
+        const auto key = [&](QEvent::Type type, bool autoRepeat) {
+            QKeyEvent event(type, Qt::Key_Up, Qt::NoModifier, QString(), autoRepeat);
+            QCoreApplication::sendEvent(up, &event);
+        };
+        key(QEvent::KeyPress, false);
+        key(QEvent::KeyRelease, false);
+        QCOMPARE(targets.count(), 1); // a tap: one step
+        QVERIFY(!jog->holdJog().holding());
+        QVERIFY(bench.runUntil([&] { return bench.context.session().state() == session::SessionState::Ready; }, kMoveBudgetMs));
+
+        key(QEvent::KeyPress, false);
+        key(QEvent::KeyPress, true); // the first auto-repeat: a hold
+        QVERIFY(jog->holdJog().holding());
+        QCOMPARE(targets.count(), 3);
+        key(QEvent::KeyRelease, true); // X11 pairs each repeat with a release: not the end
+        QVERIFY(jog->holdJog().holding());
+        key(QEvent::KeyRelease, false);
+        QVERIFY(!jog->holdJog().holding());
+        QVERIFY(!bench.context.session().moveQueued());
+
+        key(QEvent::KeyPress, false);
+        key(QEvent::KeyPress, true);
+        QVERIFY(jog->holdJog().holding());
+        // No more repeats and no release: the deadman ends the hold on its own.
+        QTRY_VERIFY_WITH_TIMEOUT(!jog->holdJog().holding(), 5000);
+        QVERIFY(!bench.context.session().moveQueued());
     }
 
     void saveOnAFullDiskTellsTheCaregiverAndKeepsThePoses_data()

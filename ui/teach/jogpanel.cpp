@@ -4,6 +4,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QKeyEvent>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QLabel>
@@ -20,14 +21,38 @@ namespace {
 
 //! Slider ticks per degree (0.1 deg resolution).
 constexpr int kTicksPerDeg = 10;
+//! [ms] held this long, a tap becomes a hold.
+constexpr int kHoldDelayMs = 400;
+//! [ms] a held button repeats this often: each repeat refreshes the hold's deadman.
+constexpr int kRepeatMs = 50;
+
+//! The spoon direction of a jog key; empty for other keys.
+std::optional<session::JogDirection> directionOfKey(int key)
+{
+    switch (key) {
+    case Qt::Key_Up: return session::JogDirection::Up;
+    case Qt::Key_Down: return session::JogDirection::Down;
+    case Qt::Key_Left: return session::JogDirection::Left;
+    case Qt::Key_Right: return session::JogDirection::Right;
+    case Qt::Key_PageUp: return session::JogDirection::Away;
+    case Qt::Key_PageDown: return session::JogDirection::Toward;
+    default: return std::nullopt;
+    }
+}
 
 } // namespace
 
-JogPanel::JogPanel(const RobotModel &model, QWidget *parent)
+JogPanel::JogPanel(const RobotModel &model, session::HoldJog::Hooks hooks, QWidget *parent)
     : QWidget(parent)
     , m_model(model)
     , m_pose(model.homeDeg)
 {
+    hooks.step = [this] { return holdStep(); };
+    m_hold = std::make_unique<session::HoldJog>(std::move(hooks));
+    connect(m_hold.get(), &session::HoldJog::holdEnded, this, [this](bool lost) {
+        if (lost)
+            m_held.reset(); // the release never came: the next press is a fresh step
+    });
     auto *joints = new QGroupBox(tr("Joints [°]"), this);
     auto *grid = new QGridLayout(joints);
     for (int j = 0; j < kJointCount; ++j) {
@@ -79,16 +104,77 @@ QWidget *JogPanel::buildTaskButtons()
         button->setMinimumSize(90, 44);
         grid->addWidget(button, b.row, b.column);
         const session::JogDirection direction = b.direction;
-        connect(button, &QPushButton::clicked, this, [this, direction] { jog(direction); });
+        // Held down, the button repeats pressed(): the first is one step, the rest keep the hold.
+        button->setAutoRepeat(true);
+        button->setAutoRepeatDelay(kHoldDelayMs);
+        button->setAutoRepeatInterval(kRepeatMs);
+        connect(button, &QPushButton::pressed, this, [this, direction] { pressJog(direction); });
+        connect(button, &QPushButton::released, this, [this, button] {
+            if (!button->isDown()) // not a repeat: the real release
+                releaseJog();
+        });
+        m_spoonButtons[direction] = button;
     }
     m_step = new QComboBox(box);
     m_step->setAccessibleName(tr("Step size"));
     for (double mm : {1.0, 5.0, 10.0, 20.0})
         m_step->addItem(tr("%1 mm").arg(mm), mm);
     m_step->setCurrentIndex(1);
+    box->setFocusPolicy(Qt::StrongFocus); // the arrow keys jog while the box has the focus
+    box->installEventFilter(this);
+    for (auto &[direction, button] : m_spoonButtons)
+        button->installEventFilter(this);
     grid->addWidget(new QLabel(tr("Step:"), box), 1, 3, Qt::AlignRight);
     grid->addWidget(m_step, 1, 4);
     return box;
+}
+
+QPushButton *JogPanel::spoonButton(session::JogDirection direction) const { return m_spoonButtons.at(direction); }
+
+void JogPanel::pressJog(session::JogDirection direction)
+{
+    if (m_held != direction) { // the first press: one chosen step (step mode)
+        m_hold->release();
+        m_held = direction;
+        jog(direction);
+    } else if (m_hold->holding()) {
+        m_hold->refresh();
+    } else {
+        m_hold->press(); // still down after the first step: it becomes a hold
+    }
+}
+
+void JogPanel::releaseJog()
+{
+    m_held.reset();
+    m_hold->release();
+}
+
+bool JogPanel::holdStep()
+{
+    if (!m_held)
+        return false;
+    Result<JointVector> target = session::jogSpoon(m_model, m_pose, *m_held, session::kHoldStepMm);
+    if (!target)
+        return false;
+    setPose(*target);
+    emit targetChanged(*target);
+    return true;
+}
+
+bool JogPanel::eventFilter(QObject *watched, QEvent *event)
+{
+    if (event->type() == QEvent::KeyPress || event->type() == QEvent::KeyRelease) {
+        const auto *key = static_cast<QKeyEvent *>(event);
+        if (const std::optional<session::JogDirection> direction = directionOfKey(key->key())) {
+            if (event->type() == QEvent::KeyPress)
+                pressJog(*direction); // auto-repeats keep the hold
+            else if (!key->isAutoRepeat())
+                releaseJog();
+            return true;
+        }
+    }
+    return QWidget::eventFilter(watched, event);
 }
 
 void JogPanel::setModel(const RobotModel &model)

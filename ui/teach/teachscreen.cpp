@@ -40,7 +40,17 @@ TeachScreen::TeachScreen(session::AppContext &context, QWidget *parent)
     , m_context(context)
 {
     const RobotModel &model = context.config().model();
-    m_jog = new JogPanel(model, this);
+    session::FeedingSession &fs = context.session();
+    // A held jog steps on only while the arm takes teach moves and none is queued.
+    m_jog = new JogPanel(model,
+                         session::HoldJog::Hooks{{},
+                                                 [&fs] {
+                                                     const SessionState st = fs.state();
+                                                     return !fs.moveQueued()
+                                                            && (st == SessionState::Ready || st == SessionState::Moving);
+                                                 },
+                                                 [&fs] { fs.dropQueuedMove(); }},
+                         this);
     m_view = new ArmView3D(model, this);
     m_view->setMinimumSize(360, 220);
     m_message = new MessageLine(tr("Teach message"), this);

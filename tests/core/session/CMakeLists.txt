@@ -11,3 +11,4 @@ spoonbot_add_qtest(NAME tst_mealtracker SOURCES tst_mealtracker.cpp sessionposes
 spoonbot_add_qtest(NAME tst_mealcsv SOURCES tst_mealcsv.cpp LIBS spoonbot_session)
 spoonbot_add_qtest(NAME tst_rest SOURCES tst_rest.cpp sessionposes.h ../link/simbench.h LIBS spoonbot_session)
 spoonbot_add_qtest(NAME tst_bitetiming SOURCES tst_bitetiming.cpp sessionposes.h ../link/simbench.h LIBS spoonbot_session)
+spoonbot_add_qtest(NAME tst_holdjog SOURCES tst_holdjog.cpp sessionposes.h ../link/simbench.h LIBS spoonbot_session)
