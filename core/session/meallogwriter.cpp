@@ -50,8 +50,6 @@ void MealLogWriter::waitForIdle()
     QCoreApplication::sendPostedEvents(this); // deliver a failure the writes reported
 }
 
-void MealLogWriter::enable() { m_disabled = false; }
-
 void MealLogWriter::fail(const QString &message)
 {
     if (m_disabled)

@@ -28,12 +28,11 @@ public:
     void append(const QString &path, const QByteArray &line);
     //! Waits until every queued line is written (tests, and before reading a log back).
     void waitForIdle();
-    //! A write failed: nothing more is written until enable().
+    //! A write failed: nothing more is written by this writer (the next start tries again).
     bool disabled() const { return m_disabled; }
-    void enable();
 
 signals:
-    //! The first failure since enable(), with the file, the OS reason and the consequence.
+    //! The first failure, with the file and the OS reason.
     void failed(const QString &message);
 
 private:
