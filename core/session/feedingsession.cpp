@@ -1,6 +1,8 @@
 #include "session/feedingsession.h"
 
 #include <algorithm>
+#include <cmath>
+#include <utility>
 
 namespace spoonbot::session {
 
@@ -23,6 +25,7 @@ FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, Q
     connect(&m_link, &link::RobotLink::progress, this, &FeedingSession::onProgress);
     connect(&m_link, &link::RobotLink::finished, this, &FeedingSession::onFinished);
     connect(&m_link, &link::RobotLink::stopped, this, &FeedingSession::onStopped);
+    connect(&m_link, &link::RobotLink::telemetry, this, &FeedingSession::onWaitTelemetry);
     connect(&m_link, &link::RobotLink::errorOccurred, this,
             [this](const link::LinkError &error) {
                 m_faultReason = error.message;
@@ -45,6 +48,7 @@ FeedingSession::FeedingSession(link::RobotLink &link, const RobotModel &model, Q
             m_motion->end(Motion::Outcome::Failed, reason);
         m_activity = Activity::None;
         m_waitingForDone = false;
+        m_waitEndMs.reset();
         m_afterContinue.reset();
         m_heldDeg.reset();
         m_queuedTargetDeg.reset();
@@ -118,17 +122,28 @@ VoidResult FeedingSession::feed(int bowl)
     Result<CycleRequest> request = toCycleRequest(*m_profile, bowl);
     if (!request)
         return request.error();
-    Result<FeedingPlan> cycle = m_planner->plan(request->poses, request->parameters);
+    // A timed wait is the session's, not the plan's: Done can end it, extra time lengthen it.
+    CycleParameters parameters = request->parameters;
+    const double waitS = parameters.dwellS;
+    parameters.dwellS = 0.0;
+    Result<FeedingPlan> cycle = m_planner->plan(request->poses, parameters);
     if (!cycle)
         return cycle.error();
     m_cycleBowl = bowl;
-    return runCycle(*cycle);
+    if (VoidResult s = runCycle(*cycle); !s)
+        return s;
+    m_mouthWaitS = waitS;
+    if (std::exchange(m_resting, false))
+        emit restingChanged(false);
+    emit biteStarted(bowl);
+    return Done{};
 }
 
 VoidResult FeedingSession::runCycle(const FeedingPlan &cycle)
 {
     if (m_state != SessionState::Ready)
         return Error{ErrorCode::Infeasible, feedBlockedReason(m_cycleBowl).toStdString()};
+    m_mouthWaitS = 0.0; // a planned cycle holds its own dwell
     JointPlan whole;
     const JointVector startDeg = holdingDeg();
     const JointVector homeDeg = cycle.plan.at(0.0).q;
@@ -181,10 +196,11 @@ VoidResult FeedingSession::wayBack(StopPlace place)
     return start(std::move(back).value(), std::nullopt, Activity::Returning);
 }
 
-void FeedingSession::done()
+void FeedingSession::retreat()
 {
     if (m_state != SessionState::WaitingForDone || !m_afterContinue)
         return;
+    m_waitEndMs.reset();
     const JointPlan retreat = *m_afterContinue;
     m_cycleOffsetS = m_cycleTotalS - retreat.durationS();
     m_waitingForDone = false;
@@ -212,15 +228,19 @@ void FeedingSession::latchStop()
     m_stopLatched = true;
     m_activity = Activity::None;
     m_waitingForDone = false;
+    m_waitEndMs.reset();
     m_afterContinue.reset();
     m_queuedTargetDeg.reset();
     m_heldDeg.reset();
 }
 
-void FeedingSession::stop()
+void FeedingSession::stop(StopSource source)
 {
+    const bool wasLatched = m_stopLatched;
     latchStop();
     m_link.stop();
+    if (!wasLatched)
+        emit stoppedBy(source);
     updateState();
 }
 
@@ -262,11 +282,13 @@ void FeedingSession::onFinished()
     m_activity = Activity::None;
     if (finished == Activity::Feeding && m_afterContinue) {
         m_waitingForDone = true;
+        if (m_mouthWaitS > 0.0)
+            m_waitEndMs = m_link.lastTelemetry().uptimeMs + static_cast<std::uint32_t>(std::lround(m_mouthWaitS * 1000.0));
         setPhase(CaregiverPhase::Waiting);
         updateState();
     } else if (finished == Activity::Feeding || finished == Activity::Returning) {
         endCycle();
-    } else if (finished == Activity::Plan) {
+    } else if (finished == Activity::Plan || finished == Activity::Resting) {
         updateState();
     } else if (finished == Activity::Teaching) {
         updateState();
@@ -294,7 +316,10 @@ void FeedingSession::endCycle()
 void FeedingSession::onStopped()
 {
     // A STOP from anywhere (this session, the firmware) latches here too.
+    const bool wasLatched = m_stopLatched;
     latchStop();
+    if (!wasLatched)
+        emit stoppedBy(StopSource::Firmware);
     updateState();
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // One feeding session on the robot link: plans a whole cycle from the current user's taught
 // poses and runs it, reports the caregiver's phase and progress, waits at the mouth for
-// Done when the dwell is 0, moves the arm gently for teaching, and latches STOP until the
+// Done, N s, or N s unless Done (with extra time; feedingsessionwait.cpp), moves the arm gently for teaching, and latches STOP until the
 // caregiver clears it. After a stop on the way, the spoon is brought back (takeSpoonBack,
 // goHome: planned by the cycle planner, run like Feed) before Feed is offered again.
 // Widget-free; the screens only call it and listen.
@@ -12,6 +12,7 @@
 #include "robot/robotmodel.h"
 #include "session/caregiverphase.h"
 #include "session/motion.h"
+#include "session/stopsource.h"
 #include "session/userprofile.h"
 
 #include <QObject>
@@ -64,12 +65,20 @@ public:
     Result<std::shared_ptr<const Motion>> runPlan(const ExecutablePlan &plan);
     //! The handle of the newest motion started (any source); empty before the first.
     std::shared_ptr<const Motion> motion() const { return m_motion; }
-    //! At the mouth with dwell 0: retreat and return home.
+    //! At the mouth: retreat and return home. Ignored during a timed wait that Done may
+    //! not end (the profile's doneEndsWait).
     void done();
+    //! At the mouth, Done ends the wait now (always, except in a timed wait without Done).
+    bool doneAllowed() const;
+    //! A timed wait at the mouth runs: how long it still lasts [s]; empty otherwise.
+    std::optional<double> mouthWaitLeftS() const;
+    //! Adds `seconds` to the timed wait running at the mouth ("extra time"); false if none runs.
+    bool extendMouthWait(double seconds);
     void pause();
     void resume();
-    //! Stops at once and latches, whatever the link's state, until clearStop().
-    void stop();
+    //! Stops at once and latches, whatever the link's state, until clearStop(); `source`
+    //! says who stopped (stoppedBy() reports it).
+    void stop(spoonbot::session::StopSource source = StopSource::Program);
     //! Clears a latched stop or fault; refused (clearRefused) while the STOP button on the
     //! robot is pressed, which the firmware would refuse too.
     void clearStop();
@@ -83,9 +92,17 @@ public:
     VoidResult takeSpoonBack();
     //! Slowly straight home from where it stopped.
     VoidResult goHome();
+    //! Rest during the meal: parks the arm gently at the profile's rest pose (else home),
+    //! away from the face. resting() holds until the next Feed, which resumes the meal.
+    VoidResult rest();
+    bool resting() const { return m_resting; }
     //! Moves gently (kTeachSpeedFraction of the limits) to `targetDeg`. While a teach move
     //! runs, the newest target is queued and follows it.
     VoidResult moveTo(const JointVector &targetDeg);
+    //! A teach target waits behind the running teach move.
+    bool moveQueued() const { return m_queuedTargetDeg.has_value(); }
+    //! Forgets the queued teach target: the arm stops where the running move ends.
+    void dropQueuedMove() { m_queuedTargetDeg.reset(); }
 
     SessionState state() const { return m_state; }
     bool stopLatched() const { return m_stopLatched; }
@@ -110,6 +127,10 @@ signals:
     void progressChanged(double fraction);
     //! feed() started a cycle: cyclePlan() is the motion up to the mouth (and back with a dwell).
     void cycleStarted();
+    //! feed() started the bite to `bowl` (0-based); cycleStarted() came just before.
+    void biteStarted(int bowl);
+    //! STOP latched, by `source` (the firmware's own stops too); once per latch.
+    void stoppedBy(spoonbot::session::StopSource source);
     //! The arm is back home after a whole cycle.
     void cycleFinished();
     //! A teach move reached its target (none queued after it).
@@ -118,11 +139,15 @@ signals:
     void stopButtonChanged(bool pressed);
     //! clearStop() did nothing, for `reason`.
     void clearRefused(const QString &reason);
+    //! Every STATUS during a timed wait at the mouth: the time still left [s].
+    void mouthWaitTicked(double leftS);
+    //! rest() began a rest (true), or Feed ended it (false).
+    void restingChanged(bool resting);
 
 private:
     //! Latches STOP and forgets every motion in progress or queued (no signal).
     void latchStop();
-    enum class Activity { None, Feeding, Returning, Teaching, Plan };
+    enum class Activity { None, Feeding, Returning, Teaching, Plan, Resting };
 
     Result<Trajectory> gentleMove(const JointVector &fromDeg, const JointVector &toDeg) const;
     //! Runs a cycle-like plan (feed or a way back): progress, phases, cycleStarted().
@@ -132,6 +157,10 @@ private:
     VoidResult run(const ExecutablePlan &plan, Activity activity);
     void onProgress(double executedS, double durationS, const QString &phase);
     void onFinished();
+    //! The timed wait at the mouth ends at the firmware's clock (feedingsessionwait.cpp).
+    void onWaitTelemetry(const link::Telemetry &telemetry);
+    //! Runs the retreat after the mouth.
+    void retreat();
     void onStopped();
     void endCycle();
     void setPhase(CaregiverPhase phase);
@@ -146,6 +175,9 @@ private:
     bool m_stopLatched = false;
     bool m_stopButton = false;
     bool m_waitingForDone = false;
+    bool m_resting = false;
+    double m_mouthWaitS = 0.0;             //!< [s] timed wait of the running feed; 0 = for Done
+    std::optional<std::uint32_t> m_waitEndMs; //!< [ms, firmware uptime] the timed wait ends
     CaregiverPhase m_phase = CaregiverPhase::None;
     double m_progress = 0.0;
     QString m_faultReason;

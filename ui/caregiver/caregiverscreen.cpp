@@ -14,6 +14,9 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
+
 namespace spoonbot {
 
 using session::CaregiverPhase;
@@ -31,10 +34,18 @@ constexpr Sizes kLarge{96, 150, 40, 28, 64, 2.0, 4.0, 1.6, 1.4, 1.8, 1.3};
 //! Fits 800 x 480 under the STOP bar; everything touched stays at least 44 px high.
 constexpr Sizes kCompact{52, 80, 28, 12, 80, 1.4, 2.4, 1.2, 1.1, 1.4, 1.0};
 constexpr int kTouchHeightPx = 44;
-//! Width of an option combo in the compact row [px]: about 12 characters of the choice.
-constexpr int kCompactComboWidthPx = 150;
-//! Dwell choices at the mouth [s]; 0 = wait for Done.
-constexpr std::array<double, 4> kDwellChoicesS{0.0, 2.0, 4.0, 6.0};
+//! Width of an option combo in the compact row [px]: about 11 characters of the choice.
+constexpr int kCompactComboWidthPx = 130;
+//! A choice of how long the spoon waits at the mouth.
+struct MouthWait
+{
+    double s;        //!< [s] 0 = until Done
+    bool unlessDone; //!< Done ends a timed wait early
+};
+constexpr std::array<MouthWait, 7> kMouthWaits{{{0.0, false}, {2.0, false}, {4.0, false}, {6.0, false},
+                                                {4.0, true}, {6.0, true}, {10.0, true}}};
+//! What the extra time touch adds to a timed wait [s].
+constexpr double kExtraTimeS = 5.0;
 
 //! `bowl` wrapped into 0 .. kBowlCount - 1.
 int wrappedBowl(int bowl) { return (bowl % session::kBowlCount + session::kBowlCount) % session::kBowlCount; }
@@ -48,7 +59,7 @@ QFont scaled(QFont font, double factor, bool bold = false)
 
 } // namespace
 
-CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *parent)
+CaregiverScreen::CaregiverScreen(session::FeedingSession &session, session::MealTracker &meals, QWidget *parent)
     : QWidget(parent)
     , m_session(session)
 {
@@ -71,6 +82,24 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     m_feed->setToolTip(tr("Space or Enter"));
     m_feed->setStyleSheet(QStringLiteral("QPushButton:enabled { background: #2e7d32; color: white; }"));
     connect(m_feed, &QPushButton::clicked, this, &CaregiverScreen::feed);
+    // While the arm rests, one big Continue meal stands where Feed was; it feeds the bowl.
+    m_continue = new QPushButton(tr("Continue meal"), this);
+    m_continue->setAccessibleName(tr("Continue meal"));
+    m_continue->setToolTip(tr("Feed again from the rest (Space or Enter)"));
+    m_continue->setStyleSheet(m_feed->styleSheet());
+    connect(m_continue, &QPushButton::clicked, this, &CaregiverScreen::feed);
+    m_extraTime = new QPushButton(tr("+%1 s").arg(kExtraTimeS), this);
+    m_extraTime->setAccessibleName(tr("Extra time at the mouth"));
+    m_extraTime->setToolTip(tr("%1 seconds more at the mouth").arg(kExtraTimeS));
+    connect(m_extraTime, &QPushButton::clicked, this, [this] { m_session.extendMouthWait(kExtraTimeS); });
+    connect(&m_session, &session::FeedingSession::mouthWaitTicked, this, [this] {
+        if (m_lastError.isEmpty())
+            m_reason->setText(atMouthText());
+    });
+    m_rest = new QPushButton(tr("Rest"), this);
+    m_rest->setAccessibleName(tr("Rest: park the arm away from the face"));
+    connect(m_rest, &QPushButton::clicked, this,
+            [this] { showOutcome(m_session.rest(), tr("The arm cannot rest now. %1")); });
 
     m_done = new QPushButton(tr("Done"), this);
     m_done->setAccessibleName(tr("Done: take the spoon back"));
@@ -80,7 +109,10 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
 
     m_feedRow = new QHBoxLayout;
     m_feedRow->addWidget(m_feed, 2);
+    m_feedRow->addWidget(m_continue, 2);
     m_feedRow->addWidget(m_done, 1);
+    m_feedRow->addWidget(m_extraTime, 1);
+    m_feedRow->addWidget(m_rest, 1);
     buildWayBack(m_feedRow);
 
     m_reason = new QLabel(this);
@@ -106,7 +138,11 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     m_pause->setAccessibleName(tr("Pause or continue"));
     connect(m_pause, &QPushButton::clicked, this, &CaregiverScreen::togglePause);
 
-    m_layout = new QVBoxLayout(this);
+    m_meal = new MealPanel(meals, this);
+    auto *columns = new QHBoxLayout(this);
+    m_layout = new QVBoxLayout;
+    columns->addLayout(m_layout, 3);
+    columns->addWidget(m_meal, 1);
     m_layout->addLayout(bowlRow);
     m_layout->addLayout(m_feedRow);
     m_layout->addWidget(m_reason);
@@ -121,6 +157,7 @@ CaregiverScreen::CaregiverScreen(session::FeedingSession &session, QWidget *pare
     connect(&m_switch, &SwitchInput::chooseNext, this, [this] { step(+1); });
     connect(&m_switch, &SwitchInput::choosePrevious, this, [this] { step(-1); });
     connect(&m_session, &session::FeedingSession::stateChanged, this, &CaregiverScreen::refresh);
+    connect(&m_session, &session::FeedingSession::restingChanged, this, &CaregiverScreen::refresh);
     connect(&m_session, &session::FeedingSession::phaseChanged, this, &CaregiverScreen::showPhase);
     connect(&m_session, &session::FeedingSession::progressChanged, this,
             [this](double f) { m_progress->setValue(static_cast<int>(f * m_progress->maximum())); });
@@ -166,9 +203,11 @@ QWidget *CaregiverScreen::buildOptions()
     m_speed->addItem(tr("Fast"), int(SpeedPreset::Fast));
     m_dwell = new QComboBox(box);
     m_dwell->setAccessibleName(tr("At the mouth"));
-    m_dwell->addItem(tr("Wait until I press Done"), kDwellChoicesS[0]);
-    for (std::size_t i = 1; i < kDwellChoicesS.size(); ++i)
-        m_dwell->addItem(tr("Wait %1 seconds, then return").arg(kDwellChoicesS[i]), kDwellChoicesS[i]);
+    for (const MouthWait &w : kMouthWaits) {
+        m_dwell->addItem(w.s == 0.0       ? tr("Wait until I press Done")
+                         : w.unlessDone ? tr("Wait %1 seconds, or until I press Done").arg(w.s)
+                                        : tr("Wait %1 seconds, then return").arg(w.s));
+    }
     m_controls = new QComboBox(box);
     m_controls->setAccessibleName(tr("Controls"));
     m_controls->addItem(tr("Touch and keyboard (Space = Feed, arrows = bowl)"), int(SwitchMode::Keyboard));
@@ -206,7 +245,7 @@ void CaregiverScreen::applySizes()
         bowl->setMinimumHeight(z.bowlPx);
         bowl->setFont(scaled(font(), z.bowlFont, true));
     }
-    for (QPushButton *big : {m_feed, m_done, m_takeBack, m_goHome}) {
+    for (QPushButton *big : {m_feed, m_continue, m_done, m_extraTime, m_takeBack, m_goHome}) {
         big->setMinimumHeight(z.feedPx);
         big->setFont(scaled(font(), z.feedFont, true));
     }
@@ -218,6 +257,9 @@ void CaregiverScreen::applySizes()
     m_progress->setMinimumHeight(z.progressPx);
     m_pause->setMinimumHeight(z.pausePx);
     m_pause->setFont(scaled(font(), z.pauseFont, true));
+    m_rest->setMinimumHeight(z.feedPx);
+    m_rest->setFont(scaled(font(), z.pauseFont, true));
+    m_meal->setCompact(m_compact);
 
     // Compact: Pause beside Feed and Done, the options side by side without a title.
     m_layout->removeWidget(m_pause);
@@ -280,11 +322,13 @@ void CaregiverScreen::showOutcome(const VoidResult &status, const QString &faile
 QPushButton *CaregiverScreen::primaryAction() const
 {
     switch (m_session.state()) {
-    case SessionState::WaitingForDone: return m_done;
+    case SessionState::WaitingForDone: return m_session.doneAllowed() ? m_done : m_extraTime;
     case SessionState::Paused: return m_pause;
     case SessionState::Ready:
         if (m_session.needsWayBack())
             return m_takeBack;
+        if (m_session.resting())
+            return m_continue->isEnabled() ? m_continue : nullptr;
         return m_feed->isEnabled() ? m_feed : nullptr;
     default: return nullptr;
     }
@@ -325,7 +369,9 @@ void CaregiverScreen::editProfile()
         return;
     session::UserProfile profile = *m_session.profile();
     profile.parameters.preset = static_cast<SpeedPreset>(m_speed->currentData().toInt());
-    profile.parameters.dwellS = m_dwell->currentData().toDouble();
+    const MouthWait &wait = kMouthWaits[static_cast<std::size_t>(m_dwell->currentIndex())];
+    profile.parameters.dwellS = wait.s;
+    profile.doneEndsWait = wait.unlessDone;
     m_session.setProfile(profile);
     emit profileEdited(profile);
 }
@@ -356,9 +402,11 @@ void CaregiverScreen::refresh()
     if (!m_lastError.isEmpty())
         m_reason->setText(m_lastError);
     else if (state == SessionState::WaitingForDone)
-        m_reason->setText(tr("The spoon is at the mouth. Press Done when the person has eaten."));
+        m_reason->setText(atMouthText());
     else if (!reason.isEmpty())
         m_reason->setText(reason);
+    else if (m_session.resting())
+        m_reason->setText(tr("Resting. Press Continue meal when the person is ready."));
     else
         m_reason->setText(tr("Ready. Press Feed for bowl %1.").arg(m_bowl + 1));
     for (int b = 0; b < session::kBowlCount; ++b) {
@@ -367,9 +415,15 @@ void CaregiverScreen::refresh()
         button->setToolTip(taught ? tr("Bowl %1").arg(b + 1) : tr("Bowl %1 is not taught yet").arg(b + 1));
         button->setText(taught ? tr("Bowl %1").arg(b + 1) : tr("Bowl %1\n(not taught)").arg(b + 1));
     }
-    m_done->setVisible(state == SessionState::WaitingForDone);
+    m_done->setVisible(state == SessionState::WaitingForDone && m_session.doneAllowed());
+    m_extraTime->setVisible(state == SessionState::WaitingForDone && m_session.mouthWaitLeftS());
     const bool wayBack = state == SessionState::Ready && m_session.needsWayBack();
-    m_feed->setVisible(!wayBack);
+    const bool resting = m_session.resting() && !wayBack;
+    m_feed->setVisible(!wayBack && !resting);
+    m_continue->setVisible(resting);
+    m_continue->setEnabled(reason.isEmpty());
+    m_rest->setVisible(state == SessionState::Ready && !wayBack && !resting);
+    m_rest->setEnabled(profile && (profile->restDeg || profile->homeDeg));
     m_takeBack->setVisible(wayBack);
     m_goHome->setVisible(wayBack);
     m_pause->setEnabled(state == SessionState::Moving || state == SessionState::Paused);
@@ -377,13 +431,25 @@ void CaregiverScreen::refresh()
     m_switch.setScanning(state == SessionState::Ready);
     if (profile) {
         m_speed->setCurrentIndex(m_speed->findData(int(profile->parameters.preset)));
-        const int dwell = m_dwell->findData(profile->parameters.dwellS);
-        if (dwell >= 0)
-            m_dwell->setCurrentIndex(dwell);
+        const double s = profile->parameters.dwellS;
+        const auto wait = std::find_if(kMouthWaits.begin(), kMouthWaits.end(), [&](const MouthWait &w) {
+            return w.s == s && (w.unlessDone == profile->doneEndsWait || s == 0.0);
+        });
+        if (wait != kMouthWaits.end())
+            m_dwell->setCurrentIndex(static_cast<int>(wait - kMouthWaits.begin()));
     }
     m_speed->setEnabled(profile.has_value());
     m_dwell->setEnabled(profile.has_value());
     focusPrimary();
+}
+
+QString CaregiverScreen::atMouthText() const
+{
+    const std::optional<double> leftS = m_session.mouthWaitLeftS();
+    if (!leftS)
+        return tr("The spoon is at the mouth. Press Done when the person has eaten.");
+    const QString back = tr("The spoon is at the mouth; it goes back in %1 s.").arg(std::ceil(*leftS));
+    return m_session.doneAllowed() ? back + QLatin1Char(' ') + tr("Done sends it back now.") : back;
 }
 
 void CaregiverScreen::showPhase(CaregiverPhase phase)

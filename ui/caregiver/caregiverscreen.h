@@ -5,7 +5,11 @@
 // Space / Enter (and the switches) always mean the visible primary action — Feed, Done,
 // Continue or Take the spoon back — whatever widget has the focus, and the focus moves to it
 // at every change. After a stop on the way, Take the spoon back and Go home replace Feed.
+// Rest parks the arm away from the face; one big Continue meal then replaces Feed. At the
+// mouth a timed wait counts down and +5 s gives extra time without leaving the screen.
+// The Meal panel stands at the right.
 
+#include "caregiver/mealpanel.h"
 #include "caregiver/switchinput.h"
 #include "session/feedingsession.h"
 
@@ -30,7 +34,7 @@ class CaregiverScreen : public QWidget
     Q_OBJECT
 
 public:
-    explicit CaregiverScreen(session::FeedingSession &session, QWidget *parent = nullptr);
+    CaregiverScreen(session::FeedingSession &session, session::MealTracker &meals, QWidget *parent = nullptr);
 
     //! Chooses 0-based `bowl`; its button shows checked.
     void selectBowl(int bowl);
@@ -38,8 +42,11 @@ public:
     QPushButton *feedButton() const { return m_feed; }
     QPushButton *doneButton() const { return m_done; }
     QPushButton *pauseButton() const { return m_pause; }
-    //! What Space, Enter and the switches press now: Feed, Done, Continue or Take the spoon
-    //! back; none while the arm moves or nothing can be done.
+    QPushButton *restButton() const { return m_rest; }
+    QPushButton *continueMealButton() const { return m_continue; }
+    QPushButton *extraTimeButton() const { return m_extraTime; }
+    //! What Space, Enter and the switches press now: Feed, Done (+5 s in a wait without
+    //! Done), Continue, Continue meal or Take the spoon back; none while the arm moves or nothing can be done.
     QPushButton *primaryAction() const;
     QPushButton *bowlButton(int bowl) const { return m_bowls[static_cast<std::size_t>(bowl)]; }
     QLabel *reasonLabel() const { return m_reason; }
@@ -48,6 +55,7 @@ public:
     //! description says "now", "done" or "to come".
     QLabel *stepLabel(int index) const { return m_steps[static_cast<std::size_t>(index)]; }
     SwitchInput &switchInput() { return m_switch; }
+    MealPanel *mealPanel() const { return m_meal; }
     //! The compact layout for short screens: smaller buttons and fonts, Pause beside Feed,
     //! the options in one row.
     void setCompact(bool compact);
@@ -77,6 +85,8 @@ private:
     void editProfile();
     void refresh();
     void showPhase(session::CaregiverPhase phase);
+    //! What the reason line says at the mouth: how long the wait still lasts, if timed.
+    QString atMouthText() const;
 
     session::FeedingSession &m_session;
     SwitchInput m_switch;
@@ -84,6 +94,9 @@ private:
     std::array<QPushButton *, session::kBowlCount> m_bowls{};
     QButtonGroup *m_bowlGroup = nullptr;
     QPushButton *m_feed = nullptr;
+    QPushButton *m_continue = nullptr; //!< Continue meal, in Feed's place while resting
+    QPushButton *m_rest = nullptr;
+    QPushButton *m_extraTime = nullptr; //!< +5 s during a timed wait at the mouth
     QPushButton *m_done = nullptr;
     QPushButton *m_pause = nullptr;
     QPushButton *m_takeBack = nullptr;
@@ -98,6 +111,7 @@ private:
     bool m_compact = false;
     QHBoxLayout *m_feedRow = nullptr;
     QVBoxLayout *m_layout = nullptr;
+    MealPanel *m_meal = nullptr;
     QGroupBox *m_options = nullptr;
     QGridLayout *m_optionsGrid = nullptr;
     std::array<QLabel *, 3> m_optionLabels{};
