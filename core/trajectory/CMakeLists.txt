@@ -11,6 +11,7 @@ add_library(spoonbot_trajectory STATIC
     inputvalidation.cpp inputvalidation.h
     jerkshape.cpp jerkshape.h
     metrics.cpp metrics.h
+    otgcasefile.cpp otgcasefile.h
     otginput.h
     otgplanner.cpp otgplanner.h
     otgtrajectory.cpp otgtrajectory.h

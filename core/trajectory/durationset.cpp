@@ -1,5 +1,6 @@
 #include "trajectory/durationset.h"
 
+#include "common/polynomial.h"
 #include "trajectory/bracketedroot.h"
 
 #include <algorithm>
@@ -10,10 +11,13 @@ namespace spoonbot {
 
 namespace {
 
-//! Up to two crossings per smooth piece (travel falls, then rises), one on the cruise line.
-constexpr int kMaxBreaks = 1 + 2 * (2 * ExtremalPath::kPieces + 1);
-//! Step of the one-sided slope at a piece end, as a fraction of the piece's parameter range.
-constexpr double kSlopeStep = 1e-7;
+constexpr int kDegree = ExtremalPath::kBranchDegree;
+using BranchPolynomial = Polynomial<kDegree + 1>;
+using BranchRoots = UnitRoots<kDegree + 1>;
+//! At most one crossing per monotone stretch of a branch, one on the cruise line.
+constexpr int kMaxBreaks = 1 + 2 * (ExtremalPath::kMaxBranches * kDegree + 1);
+//! Relative distance [deg / deg, at least 1 deg] within which travel reaches the goal.
+constexpr double kDistanceTolerance = 1e-12;
 
 struct Breaks
 {
@@ -26,37 +30,63 @@ struct Breaks
     }
 };
 
-//! Every T where the path's travel equals distanceDeg. Within a smooth piece the travel has
-//! at most one turning point (it falls while a longer profile spends more time below the
-//! goal velocity, then rises): when the slopes at the ends differ in sign the turning point
-//! splits the piece into two monotone stretches, each with at most one crossing, refined to
-//! rounding in the piece's own parameter. The cruise line's crossing is closed-form.
+//! The polynomial through y[i] at u = i / kDegree (Newton's divided differences).
+BranchPolynomial interpolate(std::array<double, kDegree + 1> y)
+{
+    for (int k = 1; k <= kDegree; ++k)
+        for (int i = kDegree; i >= k; --i)
+            y[static_cast<std::size_t>(i)] = (y[static_cast<std::size_t>(i)] - y[static_cast<std::size_t>(i) - 1]) * kDegree / k;
+    BranchPolynomial p;
+    p.degree = kDegree;
+    // Horner on the Newton form: p = y0 + (u - u0)(y1 + (u - u1)(y2 + ...)).
+    for (int i = kDegree; i >= 0; --i) {
+        const double node = static_cast<double>(i) / kDegree;
+        for (int k = kDegree; k >= 1; --k)
+            p.c[static_cast<std::size_t>(k)] = p.c[static_cast<std::size_t>(k) - 1] - node * p.c[static_cast<std::size_t>(k)];
+        p.c[0] = y[static_cast<std::size_t>(i)] - node * p.c[0];
+    }
+    return p;
+}
+
+//! Every turning point of p in (0, 1), from the derivative chain down to a line.
+BranchRoots turningPoints(const BranchPolynomial &p)
+{
+    std::array<BranchPolynomial, kDegree> chain{}; // chain[k] = (k + 1)-th derivative
+    chain[0] = p.derivative();
+    for (int k = 1; k < kDegree; ++k)
+        chain[static_cast<std::size_t>(k)] = chain[static_cast<std::size_t>(k) - 1].derivative();
+    BranchRoots roots;
+    for (int k = kDegree - 1; k >= 0; --k)
+        roots = rootsInUnitInterval(chain[static_cast<std::size_t>(k)], roots);
+    return roots;
+}
+
+//! Every T where the path's travel equals distanceDeg. Along each branch travel (scaled)
+//! is a polynomial in u: interpolated through kDegree + 1 members, its turning points
+//! split the branch into monotone stretches, each with at most one crossing, which is then
+//! refined to rounding on the true travel. The cruise line's crossing is closed-form.
 void addCrossings(const ExtremalPath &path, double distanceDeg, Breaks &out)
 {
-    for (int k = 0; k < ExtremalPath::kPieces; ++k) {
-        const double begin = path.pieceBegin(k);
-        const double end = path.pieceEnd(k);
-        if (!(end > begin))
-            continue;
-        const auto g = [&](double x) { return path.pointOf(k, x).distanceDeg - distanceDeg; };
-        const double step = kSlopeStep * (end - begin);
-        const double gBegin = g(begin);
-        const double gEnd = g(end);
-        const double slopeBegin = g(begin + step) - gBegin;
-        const double slopeEnd = gEnd - g(end - step);
-        const auto crossing = [&](double x0, double x1, double g0, double g1) {
-            if ((g0 < 0.0) != (g1 < 0.0))
-                out.add(path.pointOf(k, bracketedRoot(g, x0, x1, g0, g1)).durationS);
-        };
-        if ((slopeBegin < 0.0) == (slopeEnd < 0.0)) {
-            crossing(begin, end, gBegin, gEnd);
-            continue;
+    for (int b = 0; b < path.branchCount(); ++b) {
+        const auto g = [&](double u) { return path.branchPoint(b, u).point.distanceDeg - distanceDeg; };
+        std::array<double, kDegree + 1> gNode{};
+        std::array<double, kDegree + 1> scaled{};
+        for (int i = 0; i <= kDegree; ++i) {
+            const ExtremalPath::BranchPoint p = path.branchPoint(b, static_cast<double>(i) / kDegree);
+            gNode[static_cast<std::size_t>(i)] = p.point.distanceDeg - distanceDeg;
+            scaled[static_cast<std::size_t>(i)] = gNode[static_cast<std::size_t>(i)] * p.polynomialScale;
         }
-        const auto slope = [&](double x) { return g(x + step) - g(x - step); };
-        const double turn = bracketedRoot(slope, begin, end, slopeBegin, slopeEnd);
-        const double gTurn = g(turn);
-        crossing(begin, turn, gBegin, gTurn);
-        crossing(turn, end, gTurn, gEnd);
+        const BranchRoots turns = turningPoints(interpolate(scaled));
+        double u0 = 0.0;
+        double g0 = gNode[0];
+        for (int k = 0; k <= turns.count; ++k) {
+            const double u1 = k < turns.count ? turns.x[static_cast<std::size_t>(k)] : 1.0;
+            const double g1 = k < turns.count ? g(u1) : gNode[kDegree];
+            if ((g0 < 0.0) != (g1 < 0.0))
+                out.add(path.branchPoint(b, bracketedRoot(g, u0, u1, g0, g1)).point.durationS);
+            u0 = u1;
+            g0 = g1;
+        }
     }
     const ExtremalPath::Point c = path.cruiseStart();
     const double tLine = c.durationS - (c.distanceDeg - distanceDeg) / path.cruiseVelocityDegS();
@@ -74,10 +104,18 @@ DurationSet::DurationSet(const ExtremalPath &farthest, const ExtremalPath &least
     addCrossings(farthest, distanceDeg, b);
     addCrossings(least, distanceDeg, b);
     std::sort(b.t.begin(), b.t.begin() + b.count);
+    // Travel within rounding of the distance counts as reaching it.
+    const double tolerance = kDistanceTolerance * std::max(1.0, std::abs(distanceDeg));
     const auto feasible = [&](double t) {
-        return least.distanceDeg(t) <= distanceDeg && distanceDeg <= farthest.distanceDeg(t);
+        return least.distanceDeg(t) <= distanceDeg + tolerance && distanceDeg <= farthest.distanceDeg(t) + tolerance;
     };
     const double inf = std::numeric_limits<double>::infinity();
+    // The fastest way to the goal velocity may land on the distance alone, even when every
+    // slightly longer motion overshoots it (a start already at full acceleration).
+    if (std::abs(farthest.distanceDeg(tStart) - distanceDeg) <= tolerance) {
+        m_lo[0] = m_hi[0] = tStart;
+        m_count = 1;
+    }
     // Between neighbouring breaks feasibility cannot change; the last stretch is always
     // feasible (the travel bounds run off to +-inf).
     for (int i = 0; i < b.count; ++i) {

@@ -22,36 +22,110 @@ ExtremalPath::ExtremalPath(const JerkLimits &limits, double v0DegS, double a0Deg
     } else {
         const double a1 = std::sqrt(jMax * (m_vf - m_v0) + a0Sq2); // peak velocity = vf
         m_hasA = a1 <= aMax;
-        m_startShape = m_hasA ? Shape{a1, 0.0, 0.0} : Shape{aMax, std::max(0.0, holdForPeak(m_vf)), 0.0};
+        m_startShape = m_hasA ? Shape{a1, 0.0, 0.0, true} : Shape{aMax, std::max(0.0, holdForPeak(m_vf)), 0.0, true};
     }
     const double a1AtVMax = std::sqrt(std::max(0.0, jMax * (vMax - m_v0) + a0Sq2)); // peak velocity = vMax
     if (!m_hasA)
         m_endAShape = m_startShape;
     else
-        m_endAShape = Shape{std::max(m_startShape.a1, std::min(aMax, a1AtVMax)), 0.0, 0.0};
+        m_endAShape = a1AtVMax <= m_startShape.a1 ? m_startShape : Shape{std::min(aMax, a1AtVMax), 0.0, 0.0};
     const bool hasB = a1AtVMax > aMax; // vMax needs a hold at aMax
-    m_cruiseShape = hasB ? Shape{aMax, std::max(m_startShape.t2, holdForPeak(vMax)), 0.0} : m_endAShape;
+    const double holdAtVMax = holdForPeak(vMax);
+    if (!hasB)
+        m_cruiseShape = m_endAShape;
+    else if (!m_hasA && holdAtVMax <= m_startShape.t2)
+        m_cruiseShape = m_startShape; // the goal velocity is vMax
+    else
+        m_cruiseShape = Shape{aMax, holdAtVMax, 0.0};
 
     m_tStartS = total(phases(m_startShape));
     m_tEndAS = std::max(m_tStartS, total(phases(m_endAShape)));
     const Phases cruiseStart = phases(m_cruiseShape);
     m_tCruiseS = std::max(m_tEndAS, total(cruiseStart));
     m_cruiseStart = Point{m_tCruiseS, m_direction * distanceOf(cruiseStart)};
-    m_pieceBegin[0] = m_startShape.a1;
-    m_pieceEnd[0] = m_endAShape.a1;
-    m_pieceBegin[1] = m_hasA ? 0.0 : m_startShape.t2;
-    m_pieceEnd[1] = hasB ? std::max(m_pieceBegin[1], m_cruiseShape.t2) : m_pieceBegin[1];
+    m_k = jMax * (m_v0 - m_vf) - m_a0 * m_a0 / 2.0;
+    const double vA = m_v0 + (aMax * aMax - m_a0 * m_a0) / (2.0 * jMax);
+    m_wOffset = aMax * aMax / 2.0 + jMax * (vA - m_vf);
+    if (m_hasA)
+        addBranches(false, m_startShape.a1, m_endAShape.a1);
+    if (hasB)
+        addBranches(true, m_hasA ? 0.0 : m_startShape.t2, m_cruiseShape.t2);
 }
 
-ExtremalPath::Shape ExtremalPath::shapeOf(int piece, double parameter) const
+void ExtremalPath::addBranches(bool holdsAMax, double begin, double end)
 {
-    return piece == 0 ? Shape{parameter, 0.0, 0.0} : Shape{m_lim.maxAccelDegS2, parameter, 0.0};
+    if (!(end > begin))
+        return;
+    const double aSq = m_lim.maxAccelDegS2 * m_lim.maxAccelDegS2;
+    const double jA = m_lim.maxJerkDegS3 * m_lim.maxAccelDegS2;
+    // Cut where the second peak reaches -aMax (a5^2 = aMax^2): on piece A at
+    // a1 = +-sqrt(aMax^2 - K), on piece B at one hold.
+    double cuts[4] = {begin, end, end, end};
+    int n = 2;
+    const double rootA = std::sqrt(std::max(0.0, aSq - m_k));
+    const double candidates[2] = {holdsAMax ? (aSq - m_wOffset) / jA : -rootA, rootA};
+    for (int i = 0; i < (holdsAMax ? 1 : 2); ++i) {
+        const double c = candidates[i];
+        if (c > cuts[n - 2] && c < end) {
+            cuts[n - 1] = c;
+            cuts[n++] = end;
+        }
+    }
+    for (int i = 0; i + 1 < n && m_branchCount < kMaxBranches; ++i) {
+        Branch b{holdsAMax, BranchMap::Linear, cuts[i], cuts[i + 1], cuts[i], cuts[i + 1]};
+        const double mid = (cuts[i] + cuts[i + 1]) / 2.0;
+        const bool secondPeakHeld = (holdsAMax ? m_wOffset + jA * mid : mid * mid + m_k) > aSq;
+        if (!secondPeakHeld && holdsAMax) {
+            b.map = BranchMap::SquareRoot;
+            b.from = std::sqrt(std::max(0.0, m_wOffset + jA * b.begin));
+            b.to = std::sqrt(std::max(0.0, m_wOffset + jA * b.end));
+        } else if (!secondPeakHeld) {
+            const auto z = [&](double a1) { return a1 + std::sqrt(std::max(0.0, a1 * a1 + m_k)); };
+            // z degenerates when K = 0 (every braking-start member is then the same motion).
+            if (z(b.begin) > 0.0 && z(b.end) - z(b.begin) > 1e-12 * z(b.end)) {
+                b.map = BranchMap::Hyperbolic;
+                b.from = z(b.begin);
+                b.to = z(b.end);
+            }
+        }
+        m_branches[m_branchCount++] = b;
+    }
 }
 
-ExtremalPath::Point ExtremalPath::pointOf(int piece, double parameter) const
+double ExtremalPath::parameterOf(const Branch &b, double u) const
 {
-    const Phases p = phases(shapeOf(piece, parameter));
-    return Point{total(p), m_direction * distanceOf(p)};
+    if (u <= 0.0)
+        return b.begin;
+    if (u >= 1.0)
+        return b.end;
+    const double x = b.from + (b.to - b.from) * u;
+    switch (b.map) {
+    case BranchMap::Hyperbolic: return std::clamp((x - m_k / x) / 2.0, b.begin, b.end);
+    case BranchMap::SquareRoot:
+        return std::clamp((x * x - m_wOffset) / (m_lim.maxJerkDegS3 * m_lim.maxAccelDegS2), b.begin, b.end);
+    case BranchMap::Linear: break;
+    }
+    return x;
+}
+
+ExtremalPath::BranchPoint ExtremalPath::branchPoint(int branch, double u) const
+{
+    const Branch &b = m_branches[branch];
+    const Phases p = phases(shapeOf(b.holdsAMax, parameterOf(b, u)));
+    double scale = 1.0;
+    if (b.map == BranchMap::Hyperbolic) {
+        const double z = b.from + (b.to - b.from) * std::clamp(u, 0.0, 1.0);
+        scale = z * z * z;
+    }
+    return BranchPoint{Point{total(p), m_direction * distanceOf(p)}, scale};
+}
+
+ExtremalPath::Shape ExtremalPath::shapeOf(bool holdsAMax, double parameter) const
+{
+    const Shape &start = m_startShape;
+    if (holdsAMax != m_hasA && parameter <= (holdsAMax ? start.t2 : start.a1))
+        return start;
+    return holdsAMax ? Shape{m_lim.maxAccelDegS2, parameter, 0.0} : Shape{parameter, 0.0, 0.0};
 }
 
 ExtremalPath::Phases ExtremalPath::phases(const Shape &s) const
@@ -62,7 +136,7 @@ ExtremalPath::Phases ExtremalPath::phases(const Shape &s) const
     const double v2 = m_v0 + (s.a1 * s.a1 - m_a0 * m_a0) / (2.0 * jMax) + s.a1 * s.t2;
     // Second peak a5 <= min(a1, 0), from the velocity that is left to lose.
     const double low = std::min(s.a1, 0.0);
-    const double a5Sq = std::max(s.a1 * s.a1 / 2.0 + jMax * (v2 - m_vf), low * low);
+    const double a5Sq = s.landsOnGoal ? low * low : std::max(s.a1 * s.a1 / 2.0 + jMax * (v2 - m_vf), low * low);
     double a5 = -std::sqrt(a5Sq);
     double t6 = 0.0;
     if (a5Sq > aMax * aMax) {
@@ -131,6 +205,8 @@ ExtremalPath::Shape ExtremalPath::solvePieceB(double durationS) const
 
 ExtremalPath::Shape ExtremalPath::shapeAt(double durationS) const
 {
+    if (durationS <= m_tStartS)
+        return m_startShape;
     if (durationS >= m_tCruiseS)
         return Shape{m_cruiseShape.a1, m_cruiseShape.t2, durationS - m_tCruiseS};
     if (durationS >= m_tEndAS)

@@ -40,12 +40,19 @@ public:
         double durationS = 0.0; //!< [s]
         double distanceDeg = 0.0; //!< [deg]
     };
-    //! The family before the cruise, in two smooth pieces: 0 grows a1 [deg/s^2], 1 grows the
-    //! hold at aMax [s]. A piece whose parameter range is empty (begin == end) is absent.
-    static constexpr int kPieces = 2;
-    double pieceBegin(int piece) const { return m_pieceBegin[piece]; }
-    double pieceEnd(int piece) const { return m_pieceEnd[piece]; }
-    Point pointOf(int piece, double parameter) const;
+    //! The family before the cruise, in smooth branches ordered by T (a1 grows, then the
+    //! hold at aMax; split where the second peak reaches -aMax). Along branch b, with
+    //! u in [0, 1], travel times polynomialScale is a polynomial of degree <= kBranchDegree
+    //! in u, so its turning points can be found exactly.
+    static constexpr int kMaxBranches = 5;
+    static constexpr int kBranchDegree = 6;
+    struct BranchPoint
+    {
+        Point point;
+        double polynomialScale = 1.0;
+    };
+    int branchCount() const { return m_branchCount; }
+    BranchPoint branchPoint(int branch, double u) const;
     //! Where the cruise at the velocity limit begins; beyond it the travel changes by
     //! cruiseVelocityDegS() per second of duration.
     Point cruiseStart() const { return m_cruiseStart; }
@@ -63,6 +70,10 @@ private:
         double a1 = 0.0;  //!< first acceleration peak [deg/s^2]
         double t2 = 0.0;  //!< hold at a1 [s]
         double cruiseS = 0.0; //!< cruise at the peak velocity [s]
+        //! The peak velocity is the goal velocity itself (the family's first member when the
+        //! goal is above the start's reach): no second peak, set exactly rather than from a
+        //! difference of velocities whose rounding the square root would magnify.
+        bool landsOnGoal = false;
     };
     struct Phases
     {
@@ -71,7 +82,7 @@ private:
     };
 
     Phases phases(const Shape &s) const;
-    Shape shapeOf(int piece, double parameter) const;
+    Shape shapeOf(bool holdsAMax, double parameter) const;
     static double total(const Phases &p);
     Shape shapeAt(double durationS) const;
     Shape solvePieceA(double durationS) const;
@@ -87,8 +98,25 @@ private:
     bool m_hasA = true;
     double m_tStartS = 0.0, m_tEndAS = 0.0, m_tCruiseS = 0.0;
     Point m_cruiseStart;
-    double m_pieceBegin[kPieces]{};
-    double m_pieceEnd[kPieces]{};
+    //! How a branch's u maps to its shape parameter (a1 for piece A, the hold t2 for B).
+    enum class BranchMap {
+        Linear,     //!< parameter itself, linear in u
+        Hyperbolic, //!< z = a1 + |a5| linear in u (a5^2 - a1^2 is constant without a hold)
+        SquareRoot, //!< w = |a5| linear in u (t2 is quadratic in it without a hold)
+    };
+    struct Branch
+    {
+        bool holdsAMax = false; //!< piece B (parameter t2) rather than piece A (parameter a1)
+        BranchMap map = BranchMap::Linear;
+        double from = 0.0, to = 0.0; //!< mapped variable at u = 0 and u = 1
+        double begin = 0.0, end = 0.0; //!< exact parameter at u = 0 and u = 1
+    };
+    void addBranches(bool holdsAMax, double begin, double end);
+    double parameterOf(const Branch &b, double u) const;
+    double m_k = 0.0; //!< a5^2 - a1^2 on piece A without a hold [deg^2/s^4]
+    double m_wOffset = 0.0; //!< a5^2 - J A t2 on piece B without a hold [deg^2/s^4]
+    Branch m_branches[kMaxBranches]{};
+    int m_branchCount = 0;
 };
 
 } // namespace spoonbot
