@@ -6,6 +6,7 @@ qt_add_executable(spoonbot-cli
     cli/robotoption.cpp cli/robotoption.h
     cli/moveoptions.cpp cli/moveoptions.h
     cli/jsonout.cpp cli/jsonout.h
+    cli/plancases.cpp cli/plancases.h
     cli/cmd_fk.cpp
     cli/cmd_ik.cpp
     cli/cmd_plan.cpp

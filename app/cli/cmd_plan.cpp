@@ -1,11 +1,12 @@
 // spoonbot-cli plan: plan one synchronized move and print its samples and metrics
-// (spoonbot.samples/1).
+// (spoonbot.samples/1); with --cases, time the planner over a file of cases (plancases.h).
 
 #include "commandlist.h"
 #include "jsonout.h"
 #include "metricstext.h"
 #include "moveoptions.h"
 #include "options.h"
+#include "plancases.h"
 #include "plotoption.h"
 #include "robotoption.h"
 #include "violationreport.h"
@@ -77,12 +78,18 @@ int runPlan(const QStringList &arguments)
     parser.addOption({QStringLiteral("samples"),
                       QStringLiteral("N samples evenly over 0..T instead (the engineering screen's charts have %1).").arg(kChartSamples),
                       QStringLiteral("N")});
+    parser.addOption({QStringLiteral("cases"),
+                      QStringLiteral("Plan every row of FILE.csv (the Ruckig reference format) with the time-optimal "
+                                     "planner instead, printing case,duration_s,plan_ns per row."),
+                      QStringLiteral("FILE.csv")});
     addNoLimitsOption(parser);
     addPlotOptions(parser);
     addStrictOption(parser);
     Format format = Format::Text;
     if (const auto exit = parseCommand(parser, arguments, format))
         return *exit;
+    if (parser.isSet(QStringLiteral("cases")))
+        return runPlanCases(parser.value(QStringLiteral("cases")), format);
     const auto trajectory = planFromOptions(parser, parser.value(QStringLiteral("profile")), jointCheckFromOptions(parser));
     if (!trajectory)
         return failInput(trajectory.error());

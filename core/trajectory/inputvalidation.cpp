@@ -162,6 +162,15 @@ VoidResult checkBoundaryFeasible(const TrajectoryInput &in)
                     continue;
                 const std::string what = boundaryName(atStart, m) + " of " + jointText(i) + " is "
                     + formatNumber(value, 6) + " " + kDerivatives[static_cast<std::size_t>(m)].unit;
+                // The S-curve (time-optimal planner) starts from any v0, a0 and ends at any vf.
+                const bool otgCondition = atStart ? m <= 2 : m == 1;
+                if (p.kind == ProfileKind::SCurve && otgCondition && in.durationS)
+                    return fail(ErrorCode::Infeasible, i, "scurve from or to motion takes its duration from the limits; "
+                                                          "omit the duration (" + what + ")");
+                if (p.kind == ProfileKind::SCurve && otgCondition)
+                    continue;
+                if (p.kind == ProfileKind::SCurve)
+                    return fail(ErrorCode::Infeasible, i, "scurve meets only v0, a0 and vf; " + what);
                 if (!polynomial)
                     return fail(ErrorCode::Infeasible, i, toString(p) + " is rest-to-rest only; " + what);
                 const int count = atStart ? startConditionCount(p.order) : endConditionCount(p.order);

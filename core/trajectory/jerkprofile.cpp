@@ -48,6 +48,16 @@ JerkProfile JerkProfile::blend(const JerkProfile &a, const JerkProfile &b, doubl
     return out;
 }
 
+JerkProfile JerkProfile::timeScaled(double factor) const
+{
+    JerkProfile out(JerkState{m_start.positionDeg, m_start.velocityDegS / factor, m_start.accelDegS2 / (factor * factor)});
+    for (int i = 0; i < m_count; ++i) {
+        const JerkPhase &p = m_phases[static_cast<std::size_t>(i)];
+        out.append(p.durationS * factor, p.jerkDegS3 / (factor * factor * factor));
+    }
+    return out;
+}
+
 double JerkProfile::durationS() const
 {
     double t = 0.0;

@@ -47,6 +47,10 @@ public:
     //! Both must start from the same state and last equally long (0 <= weight <= 1).
     static JerkProfile blend(const JerkProfile &a, const JerkProfile &b, double weight);
 
+    //! The same path run `factor` times slower: phases factor times longer, start rates and
+    //! jerks divided by factor^order (a rest start stays at rest). factor > 0.
+    JerkProfile timeScaled(double factor) const;
+
     const JerkState &start() const { return m_start; }
     double durationS() const; //!< [s]
     int phaseCount() const { return m_count; }

@@ -1,6 +1,7 @@
 #pragma once
-// A normalised move s(tau) from 0 to 1 on tau in [0, 1] made of segments of constant jerk
-// (LSPB: constant acceleration, steps between blends; S-curve: 7-phase double-S).
+// A normalised move s(tau) from 0 to 1 on tau in [0, 1] made of segments of constant
+// acceleration: LSPB (steps between blends). The S-curve has per-joint jerk profiles of its
+// own (otgplanner.h).
 //
 // Synchronisation: every joint follows the same shape, q = q0 + Delta * s(t / T), so all
 // joints start, blend and stop together and a joint's peaks are |Delta| * peak(s^(m)) / T^m.
@@ -19,10 +20,6 @@ class JerkShape
 public:
     //! Trapezoidal velocity, blends of blendFraction (0 < f <= 0.5) of the duration each.
     static JerkShape lspb(double blendFraction);
-    //! Double-S with jerk phases of jerkFraction, acceleration phases of accelFraction
-    //! (including their jerk phases, accelFraction >= 2 jerkFraction) and a cruise of
-    //! 1 - 2 accelFraction.
-    static JerkShape sCurve(double jerkFraction, double accelFraction);
 
     //! s and its tau-derivatives; tau is clamped to [0, 1].
     PolynomialValue<double> at(double tau) const;
@@ -33,14 +30,13 @@ private:
         double tau0 = 0.0;  //!< start of the segment
         double s0 = 0.0;    //!< s at tau0
         double v0 = 0.0;    //!< ds/dtau at tau0
-        double a0 = 0.0;    //!< d2s/dtau2 at tau0 (LSPB steps it between segments)
-        double jerk = 0.0;  //!< d3s/dtau3, constant over the segment
+        double a0 = 0.0;    //!< d2s/dtau2, constant over the segment (steps between them)
     };
 
-    //! Appends a segment of `length` starting with acceleration a0; s and v continue.
-    void append(double length, double a0, double jerk);
+    //! Appends a segment of `length` with acceleration a0; s and v continue.
+    void append(double length, double a0);
 
-    std::array<Segment, 7> m_segments{};
+    std::array<Segment, 3> m_segments{};
     int m_count = 0;
     double m_lastLength = 0.0; //!< length of the last appended segment
 };
@@ -54,7 +50,5 @@ struct NormalisedShape
 
 //! kvS = max |Delta| / vMax [s], kaS2 = max |Delta| / aMax [s^2] over the joints (0 = no motion).
 NormalisedShape lspbForLimits(double kvS, double kaS2);
-//! As lspbForLimits, plus kjS3 = max |Delta| / jMax [s^3].
-NormalisedShape sCurveForLimits(double kvS, double kaS2, double kjS3);
 
 } // namespace spoonbot

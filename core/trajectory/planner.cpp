@@ -3,6 +3,7 @@
 #include "trajectory/durationsearch.h"
 #include "trajectory/inputvalidation.h"
 #include "trajectory/jerkshape.h"
+#include "trajectory/otgplanner.h"
 #include "trajectory/polynomialbasis.h"
 
 #include <algorithm>
@@ -49,8 +50,8 @@ Result<double> minimumDurationS(const TrajectoryInput &in, const LimitScales &k,
 {
     const int rates = boundedRateCount(in.profile);
     switch (in.profile.kind) {
-    case ProfileKind::Lspb:
-    case ProfileKind::SCurve: return shaped.minDurationS;
+    case ProfileKind::SCurve: // planned by planSCurve, never here
+    case ProfileKind::Lspb: return shaped.minDurationS;
     case ProfileKind::Cycloidal: return scaledMinimumS(k, 2.0, 2.0 * kPi, 4.0 * kPi * kPi, rates);
     case ProfileKind::Polynomial: break;
     }
@@ -58,6 +59,38 @@ Result<double> minimumDurationS(const TrajectoryInput &in, const LimitScales &k,
         return searchMinimumDurationS(in);
     const RestPeakFactors &f = PolynomialBasis::instance().restPeaks(in.profile.order);
     return scaledMinimumS(k, f.velocity, f.acceleration, f.jerk, rates);
+}
+
+//! The S-curve's per-joint time-optimal plan: each joint's own limits, v0, a0 and vf.
+OtgInput otgInputOf(const TrajectoryInput &in)
+{
+    OtgInput out;
+    for (int i = 0; i < kJointCount; ++i) {
+        const JointLimits &l = in.limits[static_cast<std::size_t>(i)];
+        out.joints[static_cast<std::size_t>(i)] =
+            OtgJointInput{JerkLimits{l.maxVelocityDegS, l.maxAccelDegS2, l.maxJerkDegS3},
+                          JerkState{in.startDeg[i], in.boundary.v0[i], in.boundary.a0[i]}, in.goalDeg[i], in.boundary.vf[i]};
+    }
+    return out;
+}
+
+//! Time-optimal per joint, all ending together. A rest-to-rest move of a given (or of the
+//! shortest plannable) duration runs the same paths slower or faster: the peaks scale as
+//! (Tmin / T)^m, and a too short duration shows its violations in computeMetrics().
+Result<Trajectory> planSCurve(const TrajectoryInput &input)
+{
+    const Result<OtgTrajectory> fastest = planOtg(otgInputOf(input));
+    if (!fastest)
+        return fastest.error();
+    if (!input.boundary.isRest())
+        return Trajectory(input, *fastest); // validation refused a given duration
+    const double minimumS = fastest->durationS();
+    const double durationS = input.durationS ? *input.durationS : std::max(minimumS, kMinPlanDurationS);
+    const double factor = minimumS > 0.0 ? durationS / minimumS : 1.0;
+    std::array<JerkProfile, kJointCount> scaled{};
+    for (int i = 0; i < kJointCount; ++i)
+        scaled[static_cast<std::size_t>(i)] = fastest->joint(i).timeScaled(factor);
+    return Trajectory(input, OtgTrajectory(scaled, durationS, fastest->limitingJoint()));
 }
 
 } // namespace
@@ -70,9 +103,9 @@ Result<Trajectory> planTrajectory(const TrajectoryInput &input)
     NormalisedShape shaped;
     if (input.profile.kind == ProfileKind::Lspb)
         shaped = lspbForLimits(k.kvS, k.kaS2);
-    else if (input.profile.kind == ProfileKind::SCurve)
-        shaped = sCurveForLimits(k.kvS, k.kaS2, k.kjS3);
 
+    if (input.profile.kind == ProfileKind::SCurve)
+        return planSCurve(input);
     double durationS = 0.0;
     if (input.durationS) {
         durationS = *input.durationS;

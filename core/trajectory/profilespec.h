@@ -15,7 +15,7 @@ enum class ProfileKind {
     Polynomial, //!< order 1 = linear, 2 = parabolic (paper), 3 cubic, 5 quintic, 7 septic, 9 nonic
     Lspb,       //!< linear segment with parabolic blends: "trapezoidal", the velocity's shape
     Cycloidal,  //!< s = tau - sin(2 pi tau) / (2 pi)
-    SCurve,     //!< 7-phase double-S, piecewise-constant jerk
+    SCurve,     //!< time-optimal jerk-limited, per joint (7 phases of constant jerk, otgplanner.h)
 };
 
 struct ProfileSpec

@@ -34,6 +34,11 @@ Trajectory::Trajectory(const TrajectoryInput &input, double durationS, const Jer
     }
 }
 
+Trajectory::Trajectory(const TrajectoryInput &input, const OtgTrajectory &profiles)
+    : m_input(input), m_durationS(profiles.durationS()), m_deltaDeg(input.goalDeg - input.startDeg), m_profiles(profiles)
+{
+}
+
 PolynomialValue<double> Trajectory::shapeAt(double tau) const
 {
     if (m_input.profile.kind == ProfileKind::Cycloidal) {
@@ -56,6 +61,8 @@ JointState Trajectory::at(double tS) const
         state.q = m_input.goalDeg;
         return state;
     }
+    if (m_profiles)
+        return m_profiles->at(tS);
     if (m_input.profile.kind == ProfileKind::Polynomial) {
         const double du = 2.0 / m_durationS; // du/dt
         const auto row = [&](int k) { return Eigen::Map<const JointVector>(m_coefficients.data() + k * kJointCount); };
@@ -82,6 +89,11 @@ JointSample Trajectory::jointAt(int joint, double tS) const
         return JointSample{m_input.startDeg[joint], 0.0, 0.0, 0.0};
     if (tS > m_durationS)
         return JointSample{m_input.goalDeg[joint], 0.0, 0.0, 0.0};
+    if (m_profiles) {
+        const JerkProfile &p = m_profiles->joint(joint);
+        const JerkState s = p.at(tS);
+        return JointSample{s.positionDeg, s.velocityDegS, s.accelDegS2, p.jerkAt(tS)};
+    }
     if (m_input.profile.kind == ProfileKind::Polynomial) {
         const double du = 2.0 / m_durationS; // du/dt
         const auto row = [&](int k) { return m_coefficients(k, joint); };

@@ -9,9 +9,11 @@
 #include "common/error.h"
 #include "common/types.h"
 #include "trajectory/jerkshape.h"
+#include "trajectory/otgtrajectory.h"
 #include "trajectory/polynomialbasis.h"
 #include "trajectory/trajectoryinput.h"
 
+#include <optional>
 #include <vector>
 
 namespace spoonbot {
@@ -28,8 +30,10 @@ struct JointSample
 class Trajectory
 {
 public:
-    //! Built by planTrajectory from a validated input; `shape` is used by LSPB and S-curve.
+    //! Built by planTrajectory from a validated input; `shape` is used by LSPB.
     Trajectory(const TrajectoryInput &input, double durationS, const JerkShape &shape);
+    //! An S-curve: every joint's own jerk-limited profile (planSCurve).
+    Trajectory(const TrajectoryInput &input, const OtgTrajectory &profiles);
 
     double durationS() const { return m_durationS; } //!< [s]
     const TrajectoryInput &input() const { return m_input; }
@@ -60,6 +64,7 @@ private:
     JointVector m_deltaDeg = JointVector::Zero(); //!< [deg] goal - start
     CoefficientMatrix m_coefficients;             //!< u^k coefficients, u = 2t/T - 1 (polynomials only) [deg]
     JerkShape m_shape;
+    std::optional<OtgTrajectory> m_profiles; //!< per-joint jerk profiles, replacing shape and deltas
 };
 
 } // namespace spoonbot

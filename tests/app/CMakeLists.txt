@@ -11,6 +11,10 @@ spoonbot_add_qtest(NAME tst_cli_formats SOURCES tst_cli_formats.cpp LIBS Qt6::Co
 target_compile_definitions(tst_cli_formats PRIVATE SPOONBOT_CLI_PATH="$<TARGET_FILE:spoonbot-cli>"
                                                    SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(tst_cli_formats spoonbot-cli)
+spoonbot_add_qtest(NAME tst_cli_plancases SOURCES tst_cli_plancases.cpp LIBS Qt6::Core spoonbot_trajectory LABELS cli)
+target_compile_definitions(tst_cli_plancases PRIVATE SPOONBOT_CLI_PATH="$<TARGET_FILE:spoonbot-cli>"
+                                                     SPOONBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(tst_cli_plancases spoonbot-cli)
 # The README's examples and its Table VII table, run against the built tool.
 spoonbot_add_qtest(NAME tst_readme SOURCES tst_readme.cpp LIBS Qt6::Core LABELS cli)
 target_compile_definitions(tst_readme PRIVATE SPOONBOT_CLI_PATH="$<TARGET_FILE:spoonbot-cli>"

@@ -1,10 +1,11 @@
 // spoonbot-bench [SECTION...]: prints this machine's figures for the planning core and the 3D
-// view; SECTION is trajectory, kinematics, cycle or view3d (all when none is given), so that one
-// section can be profiled alone. Times are wall clock on whatever else the machine is doing:
+// view; SECTION is trajectory, otg, kinematics, cycle or view3d (all when none is given), so
+// that one section can be profiled alone. Times are wall clock on whatever else the machine is doing:
 // compare medians, not single runs.
 
 #include "bench_cycle.h"
 #include "bench_kinematics.h"
+#include "bench_otg.h"
 #include "bench_trajectory.h"
 #ifdef SPOONBOT_BENCH_GUI
 #include "bench_view3d.h"
@@ -26,6 +27,7 @@ const std::vector<Section> &sections()
 {
     static const std::vector<Section> all{
         {"trajectory", benchTrajectory},
+        {"otg", benchOtg},
         {"kinematics", benchKinematics},
         {"cycle", benchCycle},
 #ifdef SPOONBOT_BENCH_GUI

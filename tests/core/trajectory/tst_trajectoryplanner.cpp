@@ -72,7 +72,7 @@ const std::vector<BadInput> &badInputs()
         {"lspb with v0", [](TrajectoryInput &in) { in.profile = *parseProfile("lspb"); in.boundary.v0[2] = 1.0; },
          ErrorCode::Infeasible, 2, "trapezoidal is rest-to-rest only; start velocity (v0) of joint 3 is 1 deg/s"},
         {"scurve with af", [](TrajectoryInput &in) { in.profile = *parseProfile("scurve"); in.boundary.af[2] = 1.0; },
-         ErrorCode::Infeasible, 2, "scurve is rest-to-rest only; end acceleration (af) of joint 3"},
+         ErrorCode::Infeasible, 2, "scurve meets only v0, a0 and vf; end acceleration (af) of joint 3"},
     };
     return cases;
 }
@@ -155,6 +155,51 @@ private slots:
         QVERIFY2(tr.ok(), tr.ok() ? "" : tr.error().message.c_str());
         QVERIFY2(std::abs(tr->durationS() - expectedS) < 1e-9 * expectedS, qPrintable(QString::number(tr->durationS(), 'g', 15)));
         QVERIFY(std::abs(tr->at(tr->durationS()).q[0] - delta) < 1e-9);
+    }
+
+    // The S-curve sizes every joint by its own limits: joint 1 cruises at its vMax (1.516 s
+    // alone), joint 4 is acceleration-bound, T = tj + sqrt(tj^2 + 4 d / aMax) with tj = aMax /
+    // jMax. One "virtual joint" of the worst ratios would take 1.5 + 0.5 + 0.00012 s.
+    void sCurveUsesEachJointsOwnLimits()
+    {
+        TrajectoryInput in;
+        in.profile = *parseProfile("scurve");
+        for (JointLimits &l : in.limits)
+            l = JointLimits{-180.0, 180.0, 1e4, 1e4, 1e6};
+        in.limits[0].maxVelocityDegS = 60.0;
+        in.limits[3].maxAccelDegS2 = 120.0;
+        in.goalDeg[0] = 90.0;
+        in.goalDeg[3] = 90.0;
+        const Result<Trajectory> tr = planTrajectory(in);
+        QVERIFY(tr.ok());
+        const double tj = 120.0 / 1e6;
+        QVERIFY(std::abs(tr->durationS() - (tj + std::sqrt(tj * tj + 4.0 * 90.0 / 120.0))) < 1e-12);
+        QVERIFY(computeMetrics(*tr).violations.empty());
+    }
+
+    // From a moving start to a moving goal: the states at 0 and T are the boundary's.
+    void sCurveStartsAndEndsMoving()
+    {
+        TrajectoryInput in = singleJoint("scurve", 90.0, {-180, 180, 60, 120, 480});
+        in.boundary.v0 << 30.0, -20.0, 0.0, 5.0, 0.0;
+        in.boundary.a0 << -50.0, 0.0, 100.0, 0.0, 0.0;
+        in.boundary.vf << 10.0, 0.0, -40.0, 0.0, 60.0;
+        const Result<Trajectory> tr = planTrajectory(in);
+        QVERIFY2(tr.ok(), tr.ok() ? "" : tr.error().message.c_str());
+        const JointState start = tr->at(0.0);
+        const JointState end = tr->at(tr->durationS());
+        for (int i = 0; i < kJointCount; ++i) {
+            QVERIFY(std::abs(start.v[i] - in.boundary.v0[i]) < 1e-12);
+            QVERIFY(std::abs(start.a[i] - in.boundary.a0[i]) < 1e-12);
+            QVERIFY(std::abs(end.q[i] - in.goalDeg[i]) < 1e-9);
+            QVERIFY(std::abs(end.v[i] - in.boundary.vf[i]) < 1e-9);
+            QVERIFY(std::abs(end.a[i]) < 1e-9);
+        }
+        QVERIFY(computeMetrics(*tr).violations.empty());
+        in.durationS = 5.0;
+        const Result<Trajectory> given = planTrajectory(in);
+        QVERIFY(!given.ok());
+        QCOMPARE(given.error().code, ErrorCode::Infeasible);
     }
 
     // All joints share the duration and the shape: a joint moving half as far peaks at half.
