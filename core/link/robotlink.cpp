@@ -70,6 +70,8 @@ void RobotLink::connectTo(const QString &portName, const RobotModel &model)
         return;
     }
     const QString displayName = ports::isSimulatedPort(portName) ? ports::simulatedRobotName() : portName;
+    // Before opening: a port that fails to open is reported by its name.
+    m_handshake.begin(portName, displayName, nowMs());
     m_transport = m_factory(portName);
     connect(m_transport.get(), &Transport::bytesReceived, this, [this](const QByteArray &bytes) {
         m_channel.receive(bytes, [this](const proto::Frame &frame) { onFrame(frame); });
@@ -88,7 +90,6 @@ void RobotLink::connectTo(const QString &portName, const RobotModel &model)
     }
     m_telemetry = Telemetry{};
     m_channel.open(m_transport.get());
-    m_handshake.begin(portName, displayName, nowMs());
     setState(LinkState::Connecting);
     if (!m_clock)
         m_serviceTimer.start();

@@ -4,6 +4,8 @@
 #include "hiltestsupport.h"
 #include "common/testmain.h"
 
+#include <cmath>
+
 #include "logic/controller.h"
 
 using namespace spoonbot::test;
@@ -17,7 +19,7 @@ private slots:
     void cleanup() { m_session.reset(); }
 
     void helloDescribesTheFirmware();
-    void statusReportsTheMissingImu();
+    void statusReportsTheImuAtRest();
     void configIsAcknowledgedAndStored();
     void invalidConfigIsRefusedNamingTheJoint();
     void badFramesAreNakedWithoutMotion_data();
@@ -43,14 +45,15 @@ void TestHilLink::helloDescribesTheFirmware()
     QCOMPARE(hello.configuredMask, uint8_t{0}); // blank EEPROM
 }
 
-void TestHilLink::statusReportsTheMissingImu()
+void TestHilLink::statusReportsTheImuAtRest()
 {
-    // The harness has no MPU6050 on the TWI bus: the firmware must say so, not hang.
+    // The harness's MPU6050 (tst_hilimu tests it in depth; a missing one there too): the
+    // firmware wakes it and reports 1 g on the arm at rest.
     m_session->setHeartbeat(true);
-    const auto status = m_session->waitStatus(0, [](const proto::Status &) { return true; });
+    const auto status = m_session->waitStatus(0, [](const proto::Status &s) { return s.flags & proto::kFlagImuOk; });
     QVERIFY(status);
-    QCOMPARE(status->flags & proto::kFlagImuOk, 0);
-    QCOMPARE(status->accelMg[2], int16_t{0});
+    const double magnitudeMg = std::hypot(status->accelMg[0], status->accelMg[1], status->accelMg[2]);
+    QVERIFY2(std::abs(magnitudeMg - 1000.0) <= 40.0, qPrintable(QString::number(magnitudeMg)));
     QVERIFY(status->uptimeMs > 0);
 }
 
