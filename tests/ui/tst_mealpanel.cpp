@@ -35,10 +35,9 @@ private slots:
     void panelCountsTheMealAndExportsIt()
     {
         test::ExampleBench bench;
-        QVERIFY(bench.installed);
-        bench.context.meals().setClock([&] { return kEpochMs + qint64(bench.robot->nowMs()); });
-        QVERIFY(bench.showWindow());
-        QVERIFY(bench.connect());
+        start(bench);
+        if (QTest::currentTestFailed())
+            return;
         CaregiverScreen *screen = bench.window->caregiver();
         MealPanel *panel = screen->mealPanel();
         session::FeedingSession &session = bench.context.session();
@@ -107,10 +106,9 @@ private slots:
     void restShowsContinueMealWhichFeeds()
     {
         test::ExampleBench bench;
-        QVERIFY(bench.installed);
-        bench.context.meals().setClock([&] { return kEpochMs + qint64(bench.robot->nowMs()); });
-        QVERIFY(bench.showWindow());
-        QVERIFY(bench.connect());
+        start(bench);
+        if (QTest::currentTestFailed())
+            return;
         CaregiverScreen *screen = bench.window->caregiver();
         session::FeedingSession &session = bench.context.session();
         QSignalSpy finished(&session, &session::FeedingSession::cycleFinished);
@@ -137,6 +135,16 @@ private slots:
         QVERIFY(!screen->continueMealButton()->isVisible());
         QVERIFY(bench.runUntil([&] { return finished.count() == 2; }, test::kCycleBudgetMs));
         QCOMPARE(bench.context.meals().currentMeal()->bites.size(), std::size_t(2)); // one meal
+    }
+
+private:
+    //! The main window on the simulated robot, its meal log on the robot's clock.
+    static void start(test::ExampleBench &bench)
+    {
+        QVERIFY(bench.installed);
+        bench.context.meals().setClock([&bench] { return kEpochMs + qint64(bench.robot->nowMs()); });
+        QVERIFY(bench.showWindow());
+        QVERIFY(bench.connect());
     }
 };
 
